@@ -1,0 +1,139 @@
+#pragma once
+// The kernel's one entry point: a DEM system that steps itself.
+//
+// A step is velocity Verlet for translation and rotation:
+//   1. integrate:  v += ½ dt F/m, ω += ½ dt τ/I, x += dt v; rigid groups likewise
+//   2. neighbours: rebuilt when any particle moved more than skin/2 since the last build
+//   3. force:      per-pair Hertz–Mindlin over the half list (scalar or SIMD, threaded)
+//   4. gather:     per particle, its pairs' contributions in fixed order plus walls,
+//                  then v += ½ dt F/m, ω += ½ dt τ/I
+// Results are bitwise identical for any thread count: every parallel loop
+// writes disjoint outputs and every sum runs in a fixed order.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "gouge/boundaries.hpp"
+#include "gouge/contact_law.hpp"
+#include "gouge/material.hpp"
+#include "gouge/pairs.hpp"
+#include "gouge/particles.hpp"
+#include "gouge/simd.hpp"
+
+namespace gouge {
+
+struct SimulationSettings {
+  double time_step = 1e-8;  // s
+  double skin = 10e-6;      // m, Verlet skin
+  Box box;
+  int threads = 0;  // 0: every core TBB sees
+  ForceKernel force_kernel = ForceKernel::automatic;
+};
+
+// Wall-clock seconds spent in each phase since construction (or reset).
+struct PhaseTimes {
+  double integrate = 0.0, neighbour = 0.0, force = 0.0, gather = 0.0;
+  std::int64_t rebuilds = 0;
+  double total() const { return integrate + neighbour + force + gather; }
+};
+
+class Simulation {
+ public:
+  Simulation(const SimulationSettings& settings, MaterialTable materials);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Set-up. Adding or removing particles triggers a neighbour rebuild.
+  std::int64_t add_particle(const ParticleSpec& spec);  // returns its id
+  void remove_particles(const std::vector<std::int64_t>& ids);
+  int add_wall(const PlanarWall& wall);
+  int add_group(const RigidGroup& group);
+
+  // Advances one step, or n steps.
+  void step();
+  void run(std::int64_t steps);
+  // Recomputes forces and torques at the current state without advancing
+  // contact history (as a run's first step needs; called by step() when due).
+  void compute_forces();
+  // Marks the particle arrays as changed from outside (positions edited, …):
+  // forces are recomputed and neighbours rebuilt before the next step.
+  void invalidate();
+
+  // State.
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  const PairList& pairs() const { return pairs_; }
+  std::vector<PlanarWall>& walls() { return walls_; }
+  const std::vector<PlanarWall>& walls() const { return walls_; }
+  RigidGroup& group(int index) { return groups_.at(static_cast<std::size_t>(index)); }
+  const std::vector<RigidGroup>& groups() const { return groups_; }
+  const MaterialTable& materials() const { return materials_; }
+  const SimulationSettings& settings() const { return settings_; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_count_; }
+  void set_time_step(double time_step);
+  // Index of the particle with this id, or −1; valid until the next rebuild.
+  std::int64_t index_of(std::int64_t id) const;
+
+  // Threads and kernel.
+  int threads() const { return threads_; }
+  void set_threads(int threads);  // 0: all
+  ForceKernel force_kernel() const { return kernel_; }
+  void set_force_kernel(ForceKernel kernel);
+
+  // Observables (read only; they never change the trajectory).
+  double kinetic_energy() const;  // J, translational + rotational of free grains
+  double elastic_energy() const;  // J, stored in pair and wall contacts, U = 2/5 k_n δ² + ½ k_t |ξ|²
+  Eigen::Vector3d momentum() const;  // kg m/s, free grains
+  std::int64_t contact_count() const;  // pair contacts (δ > 0), walls excluded
+
+  const PhaseTimes& phase_times() const { return times_; }
+  void reset_phase_times() { times_ = PhaseTimes{}; }
+
+  // The wall contact springs of particle field indices (x, y, z) for wall w.
+  std::array<int, 3> wall_spring_fields(int wall) const;
+
+  // Rebuilds the neighbour list now (wrapping, reordering, history transfer).
+  void rebuild_neighbours() { rebuild(); }
+
+ private:
+  void rebuild();
+  void refresh_coefficients();
+  double wall_contact(std::size_t wall, std::size_t particle, double history_time_step, bool store_history,
+                      Eigen::Vector3d& force, Eigen::Vector3d& torque);
+  void integrate_first_half();
+  void pair_forces(bool advance_history);
+  void gather_and_finish(bool finish_step);
+  void update_groups_after_forces(bool finish_step);
+  template <class Body>
+  void run_in_arena(Body&& body);
+
+  SimulationSettings settings_;
+  MaterialTable materials_;
+  std::vector<PairMaterialConstants> pair_constants_;  // materials² entries
+  ParticleStore particles_;
+  PairList pairs_;
+  std::vector<PlanarWall> walls_;
+  std::vector<std::array<int, 3>> wall_springs_;  // particle fields holding each wall's ξ
+  // Law coefficients of each wall against each particle, refreshed at rebuilds.
+  std::vector<std::vector<ContactCoefficients<double>>> wall_coefficients_;
+  std::vector<RigidGroup> groups_;
+  std::size_t free_count_ = 0;  // free grains occupy [0, free_count_), members the rest
+
+  AlignedVector<double> built_x_, built_y_, built_z_;  // positions at the last build
+  bool rebuild_due_ = true;
+  bool forces_due_ = true;
+  double time_ = 0.0;
+  std::int64_t step_count_ = 0;
+
+  int threads_ = 0;
+  ForceKernel kernel_ = ForceKernel::scalar;
+  struct ThreadArena;  // the TBB arena, kept out of the public header
+  std::unique_ptr<ThreadArena> arena_;
+  PhaseTimes times_;
+};
+
+}  // namespace gouge

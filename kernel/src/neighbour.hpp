@@ -1,0 +1,57 @@
+#pragma once
+// Neighbour search: a cell list sized to the largest contact distance plus the
+// skin, particles sorted by cell for locality, and the half list built from it.
+
+#include <cstdint>
+#include <vector>
+
+#include "gouge/boundaries.hpp"
+#include "gouge/pairs.hpp"
+#include "gouge/particles.hpp"
+
+namespace gouge::detail {
+
+struct CellGrid {
+  int count_x = 1, count_y = 1, count_z = 1;
+  double origin_x = 0.0, origin_y = 0.0, origin_z = 0.0;       // m
+  double inverse_size_x = 0.0, inverse_size_y = 0.0, inverse_size_z = 0.0;  // 1/m
+  bool periodic_x = false;
+
+  std::int64_t cell_count() const { return std::int64_t{count_x} * count_y * count_z; }
+  int cell_of(double x, double y, double z) const;
+};
+
+// A grid whose cells are at least `cutoff` wide in every direction and, in a
+// periodic x, divide the period exactly. Throws std::runtime_error when the
+// period is shorter than three cutoffs (minimum image would then be ambiguous).
+CellGrid make_grid(const ParticleStore& particles, const Box& box, double cutoff);
+
+// Throws std::invalid_argument naming the first id used twice.
+void require_unique_ids(const ParticleStore& particles);
+
+// Wraps x positions into [0, length_x) for a periodic box.
+void wrap_positions(ParticleStore& particles, const Box& box);
+
+// The permutation that sorts particles by cell, free grains (group < 0) first
+// and rigid-group members after them; stable within a cell.
+std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const CellGrid& grid);
+
+// Fills first, second, shift_x, first_begin and second_begin/second_pairs of
+// `pairs` with every pair (i < j) closer than r_i + r_j + skin, excluding pairs
+// of two rigid-group members. Deterministic and parallel (call inside an arena).
+void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid, double skin,
+                     PairList& pairs);
+
+// Contact history keyed by the particles' stable ids, so it survives reordering,
+// rebuilds, insertion and removal of particles.
+struct SavedHistory {
+  struct Entry {
+    std::int64_t low_id, high_id;  // ids of the pair, low_id < high_id
+    double x, y, z;                // ξ of the low-id particle against the high-id one
+  };
+  std::vector<Entry> entries;  // sorted by (low_id, high_id)
+};
+SavedHistory save_history(const PairList& pairs, const ParticleStore& particles);
+void restore_history(const SavedHistory& history, PairList& pairs, const ParticleStore& particles);
+
+}  // namespace gouge::detail

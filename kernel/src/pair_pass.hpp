@@ -1,0 +1,33 @@
+#pragma once
+// The force pass over the half list: for every pair, the distance test and,
+// where the pair touches, the Hertz–Mindlin law; results are written per pair
+// (no scatter), and the gather pass sums them per particle.
+// One implementation per instruction set, each in its own translation unit
+// compiled for that instruction set; see pair_pass_impl.hpp.
+
+#include <cstddef>
+
+#include "gouge/pairs.hpp"
+#include "gouge/particles.hpp"
+#include "gouge/simd.hpp"
+
+namespace gouge::detail {
+
+struct PairPassArguments {
+  PairList* pairs;
+  const ParticleStore* particles;
+  double history_time_step;  // dt, or 0 for a force evaluation that keeps the history
+  bool store_history;        // false: springs are read, not written
+};
+
+// Processes pairs [begin, end); both are multiples of pair_padding.
+using PairPassFunction = void (*)(const PairPassArguments&, std::size_t begin, std::size_t end);
+
+void pair_pass_scalar(const PairPassArguments&, std::size_t begin, std::size_t end);
+void pair_pass_sse4_2(const PairPassArguments&, std::size_t begin, std::size_t end);
+void pair_pass_avx2(const PairPassArguments&, std::size_t begin, std::size_t end);
+void pair_pass_avx512(const PairPassArguments&, std::size_t begin, std::size_t end);
+
+PairPassFunction pair_pass_function(ForceKernel kernel);
+
+}  // namespace gouge::detail

@@ -1,0 +1,11 @@
+// The pair pass for sse4_2; this file is compiled with that instruction set enabled.
+#define GOUGE_PAIR_PASS_SIMD 1
+#include "pair_pass_impl.hpp"
+
+namespace gouge::detail {
+
+void pair_pass_sse4_2(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+  pair_pass<xsimd::batch<double, xsimd::sse4_2>>(args, begin, end);
+}
+
+}  // namespace gouge::detail
