@@ -30,12 +30,13 @@ gouge_warnings(gouge_kernel)
 target_compile_options(gouge_kernel PRIVATE -fno-math-errno -fno-trapping-math)
 
 # One translation unit per instruction set; the best one is chosen at start-up.
-# FMA contraction is allowed in the SIMD units only (the scalar unit is the reference).
+# No FMA contraction anywhere: then every SIMD kernel computes what the scalar
+# reference computes, lane for lane (measured: contraction gained nothing here).
 if(NOT GOUGE_NATIVE)
   set_source_files_properties(src/pair_pass_sse4_2.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2")
-  set_source_files_properties(src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
+  set_source_files_properties(src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
   set_source_files_properties(src/pair_pass_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512cd;-mavx512bw;-mavx512vl;-mfma;-ffp-contract=fast;-Wno-maybe-uninitialized")
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512cd;-mavx512bw;-mavx512vl;-mfma;-ffp-contract=off;-Wno-maybe-uninitialized;-Wno-uninitialized")
   # (-Wno-maybe-uninitialized: GCC 12 warns inside its own avx512fintrin.h, GCC bug 105593.)
 endif()
 

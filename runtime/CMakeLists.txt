@@ -1,1 +1,6 @@
-# runtime: the gouge command
+# The gouge command. (The shear cell, config and HDF5 output will live here.)
+add_executable(gouge src/main.cpp src/demo.cpp src/info.cpp)
+target_compile_definitions(gouge PRIVATE GOUGE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gouge PRIVATE gouge::kernel CLI11::CLI11 fmt::fmt)
+gouge_warnings(gouge)
+install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,1 +1,27 @@
+# GoogleTest physics suite of the kernel: every test checks the kernel against
+# theory (Hertz, an independently integrated ODE, impulse balances) or against
+# an independent reference (the scalar kernel for SIMD, one thread for two).
 
+add_executable(gouge-unit-tests
+  unit/test_hertz_normal.cpp
+  unit/test_restitution.cpp
+  unit/test_wall_normal.cpp
+  unit/test_wall_oblique.cpp
+  unit/test_grazing_energy.cpp
+  unit/test_conservation.cpp
+  unit/test_periodic_history.cpp
+  unit/test_simd_scalar.cpp
+  unit/test_threads.cpp
+)
+# The shear8k reference run takes ~15 s; it is an integration test, left out of
+# the sanitizer run (which takes the label "unit").
+add_executable(gouge-integration-tests unit/test_shear8k_reference.cpp)
+target_link_libraries(gouge-integration-tests PRIVATE GTest::gtest_main gouge::kernel gouge_bench_cases)
+gouge_warnings(gouge-integration-tests)
+target_link_libraries(gouge-unit-tests PRIVATE GTest::gtest_main gouge::kernel gouge_bench_cases)
+target_include_directories(gouge-unit-tests PRIVATE unit)
+gouge_warnings(gouge-unit-tests)
+
+include(GoogleTest)
+gtest_discover_tests(gouge-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+gtest_discover_tests(gouge-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

@@ -14,7 +14,8 @@ using gouge::ForceKernel;
 
 constexpr std::int64_t warm_up_steps = 200;
 
-void report_phases(benchmark::State& state, const gouge::Simulation& simulation, double grain_steps) {
+void report_phases(benchmark::State& state, const gouge::Simulation& simulation,
+                   double grain_steps) {
   const gouge::PhaseTimes& t = simulation.phase_times();
   const double to_ns = 1e9 / grain_steps;
   state.counters["ns_per_grain_step"] = t.total() * to_ns;
@@ -27,7 +28,8 @@ void report_phases(benchmark::State& state, const gouge::Simulation& simulation,
 
 std::size_t grain_count(const gouge::Simulation& simulation) {
   std::size_t grains = 0;
-  for (auto g : simulation.particles().group) grains += g < 0 ? 1 : 0;
+  for (auto g : simulation.particles().group)
+    grains += g < 0 ? 1 : 0;
   return grains;
 }
 
@@ -45,7 +47,8 @@ void shear8k_step(benchmark::State& state, ForceKernel kernel) {
     simulation->step();
     ++steps;
   }
-  const double grain_steps = static_cast<double>(steps) * static_cast<double>(grain_count(*simulation));
+  const double grain_steps =
+      static_cast<double>(steps) * static_cast<double>(grain_count(*simulation));
   report_phases(state, *simulation, grain_steps);
   state.counters["grains"] = static_cast<double>(grain_count(*simulation));
   state.counters["threads"] = static_cast<double>(options.threads);
@@ -78,7 +81,8 @@ void neighbour_build(benchmark::State& state) {
   options.threads = static_cast<int>(state.range(0));
   auto simulation = gouge::bench::make_shear8k(options);
   simulation->run(10);
-  for (auto _ : state) simulation->rebuild_neighbours();
+  for (auto _ : state)
+    simulation->rebuild_neighbours();
   state.counters["pairs"] = static_cast<double>(simulation->pairs().count);
 }
 
@@ -106,8 +110,18 @@ BENCHMARK_CAPTURE(shear8k_step, scaling, ForceKernel::automatic)
     ->Iterations(400)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(contact_kernel, scalar, ForceKernel::scalar)->Iterations(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(contact_kernel, simd, ForceKernel::automatic)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(contact_kernel, scalar, ForceKernel::scalar)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(contact_kernel, sse4_2, ForceKernel::sse4_2)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(contact_kernel, avx2, ForceKernel::avx2)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(contact_kernel, avx512, ForceKernel::avx512)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(neighbour_build)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

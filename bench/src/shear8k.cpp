@@ -48,7 +48,8 @@ std::vector<Row> read_rows(const std::string& path) {
       std::getline(fields, cell, ',');
       row.diameter = std::stod(cell);
     } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": cannot read '" + line + "'");
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": cannot read '" + line +
+                               "'");
     }
     rows.push_back(row);
   }
@@ -62,7 +63,8 @@ std::string shear8k_default_path() {
 }
 
 std::unique_ptr<Simulation> make_shear8k(const Shear8kOptions& options) {
-  const std::vector<Row> rows = read_rows(options.csv_path.empty() ? shear8k_default_path() : options.csv_path);
+  const std::vector<Row> rows =
+      read_rows(options.csv_path.empty() ? shear8k_default_path() : options.csv_path);
   const double length = period * options.tiles_x;
 
   MaterialTable materials;
@@ -89,8 +91,8 @@ std::unique_ptr<Simulation> make_shear8k(const Shear8kOptions& options) {
   RigidGroup top;
   top.name = "top_plate";
   top.motion = RigidGroup::Motion::force_driven;
-  top.mass = 365.0 * options.tiles_x * density * 3.14159265358979323846 / 6.0 * plate_sphere_diameter *
-             plate_sphere_diameter * plate_sphere_diameter;
+  top.mass = 365.0 * options.tiles_x * density * 3.14159265358979323846 / 6.0 *
+             plate_sphere_diameter * plate_sphere_diameter * plate_sphere_diameter;
   top.external_force = {0.0, -normal_force * options.tiles_x, 0.0};
   top.free_axes = {false, true, false};
   const int top_index = simulation->add_group(top);
@@ -115,9 +117,12 @@ std::unique_ptr<Simulation> make_shear8k(const Shear8kOptions& options) {
       spec.radius = 0.5 * row.diameter;
       spec.material = grain;
       spec.id = row.id + tile * per_tile;
-      if (row.kind == "bottom_plate") spec.group = bottom_index;
-      else if (row.kind == "top_plate") spec.group = top_index;
-      else if (row.kind != "grain") throw std::runtime_error("shear8k: unknown kind '" + row.kind + "'");
+      if (row.kind == "bottom_plate")
+        spec.group = bottom_index;
+      else if (row.kind == "top_plate")
+        spec.group = top_index;
+      else if (row.kind != "grain")
+        throw std::runtime_error("shear8k: unknown kind '" + row.kind + "'");
       simulation->particles().append(spec, density);
     }
   }

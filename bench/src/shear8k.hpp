@@ -10,8 +10,8 @@
 namespace gouge::bench {
 
 struct Shear8kOptions {
-  std::string csv_path;          // bench/data/shear8k.csv
-  int tiles_x = 1;               // copies of the packing along the periodic x axis
+  std::string csv_path;  // bench/data/shear8k.csv
+  int tiles_x = 1;       // copies of the packing along the periodic x axis
   int threads = 1;
   ForceKernel force_kernel = ForceKernel::automatic;
 };

@@ -20,7 +20,7 @@ ContactCoefficients<double> pair_coefficients(const PairMaterialConstants& mater
   k.stiffness = 4.0 / 3.0 * youngs * root_radius;  // k_n = 4/3 E* √(R* δ)
   // γ_n = D √(S_n m*) with S_n = 2 E* √(R* δ): D √(2 E* √R* m*) δ^{1/4}.
   k.damping = material.damping_factor * std::sqrt(2.0 * youngs * root_radius * effective_mass);
-  k.tangential_stiffness_ratio = 6.0 * shear / youngs;            // S_t/k_n = 8G*/(4/3 E*)
+  k.tangential_stiffness_ratio = 6.0 * shear / youngs;           // S_t/k_n = 8G*/(4/3 E*)
   k.tangential_damping_ratio = 2.0 * std::sqrt(shear / youngs);  // √(S_t/S_n) = √(4G*/E*)
   k.friction = material.friction;
   return k;

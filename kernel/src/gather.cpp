@@ -3,7 +3,8 @@
 
 #include <chrono>
 
-#include <Eigen/Geometry>
+#include <array>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -12,94 +13,138 @@
 
 namespace gouge {
 
-// The wall as body j: a flat, infinitely massive plane moving with its velocity.
-// Adds the force and torque on the particle; returns δ (≤ 0 when apart).
-double Simulation::wall_contact(std::size_t wall_index, std::size_t q, double history_time_step, bool store_history,
-                                Eigen::Vector3d& force, Eigen::Vector3d& torque) {
-  const PlanarWall& wall = walls_[wall_index];
-  ParticleStore& p = particles_;
-  const std::array<int, 3>& spring_fields = wall_springs_[wall_index];
-  double& spring_x = p.field(spring_fields[0])[q];
-  double& spring_y = p.field(spring_fields[1])[q];
-  double& spring_z = p.field(spring_fields[2])[q];
-  const Eigen::Vector3d position(p.position_x[q], p.position_y[q], p.position_z[q]);
-  const double overlap = p.radius[q] - (wall.normal.dot(position) - wall.offset);
-  if (overlap <= 0.0) {
-    if (store_history) spring_x = spring_y = spring_z = 0.0;
-    return overlap;
-  }
-  const Eigen::Vector3d normal = -wall.normal;  // from the particle to the wall
+namespace {
+
+// What the gather needs of one wall, copied out of the Simulation so that the
+// compiler sees no aliasing between the wall's data and the particle arrays.
+struct WallView {
+  double normal_x, normal_y, normal_z, offset;  // plane n·x = offset, n into the domain
+  double velocity_x, velocity_y, velocity_z;    // m/s
+  double* spring_x;                             // ξ of each particle against this wall, m
+  double* spring_y;
+  double* spring_z;
+  const ContactCoefficients<double>* coefficients;  // per free particle
+  bool frictional;                                  // whether any spring can be non-zero
+};
+
+// The wall as body j: a flat, infinitely massive plane moving with its velocity,
+// for a particle that overlaps it by δ > 0. Adds the force and torque.
+void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q, double overlap,
+                  double history_time_step, bool store_history, double force[3], double torque[3]) {
+  // n from the particle to the wall is −(wall normal); lever to the overlap centre r − δ/2.
+  const double nx = -wall.normal_x, ny = -wall.normal_y, nz = -wall.normal_z;
   const double lever = p.radius[q] - 0.5 * overlap;
-  const Eigen::Vector3d spin(p.angular_velocity_x[q], p.angular_velocity_y[q], p.angular_velocity_z[q]);
-  const Eigen::Vector3d velocity =
-      Eigen::Vector3d(p.velocity_x[q], p.velocity_y[q], p.velocity_z[q]) - wall.velocity + (lever * spin).cross(normal);
-  ContactInput<double> in{normal.x(), normal.y(), normal.z(), overlap, velocity.x(), velocity.y(), velocity.z()};
-  TangentialSpring<double> spring{spring_x, spring_y, spring_z};
+  const double sx = lever * p.angular_velocity_x[q], sy = lever * p.angular_velocity_y[q],
+               sz = lever * p.angular_velocity_z[q];
+  // u = v − v_wall + (r' ω) × n
+  const ContactInput<double> in{nx,
+                                ny,
+                                nz,
+                                overlap,
+                                p.velocity_x[q] - wall.velocity_x + sy * nz - sz * ny,
+                                p.velocity_y[q] - wall.velocity_y + sz * nx - sx * nz,
+                                p.velocity_z[q] - wall.velocity_z + sx * ny - sy * nx};
+  TangentialSpring<double> spring{wall.spring_x[q], wall.spring_y[q], wall.spring_z[q]};
   const ContactOutput<double> out =
-      hertz_mindlin(in, wall_coefficients_[wall_index][q], spring, history_time_step, true);
+      hertz_mindlin(in, wall.coefficients[q], spring, history_time_step, true);
   if (store_history) {
-    spring_x = spring.x;
-    spring_y = spring.y;
-    spring_z = spring.z;
+    wall.spring_x[q] = spring.x;
+    wall.spring_y[q] = spring.y;
+    wall.spring_z[q] = spring.z;
   }
-  force += Eigen::Vector3d(out.force_x, out.force_y, out.force_z);
-  torque += lever * Eigen::Vector3d(out.torque_x, out.torque_y, out.torque_z);
-  return overlap;
+  force[0] += out.force_x;
+  force[1] += out.force_y;
+  force[2] += out.force_z;
+  torque[0] += lever * out.torque_x;
+  torque[1] += lever * out.torque_y;
+  torque[2] += lever * out.torque_z;
 }
+
+}  // namespace
 
 void Simulation::gather_and_finish(bool finish_step) {
   const auto start = std::chrono::steady_clock::now();
   const double history_time_step = finish_step ? settings_.time_step : 0.0;
   const double half_step = 0.5 * settings_.time_step;
   ParticleStore& p = particles_;
-  const PairList& pairs = pairs_;
+  const std::uint32_t* gather_begin = pairs_.gather_begin.data();
+  const std::uint32_t* gather_entries = pairs_.gather_entries.data();
+  const PairResult* results = pairs_.results.data();
+  const std::size_t free_count = free_count_;
+
+  std::array<WallView, max_walls> walls{};
+  const std::size_t wall_count = walls_.size();
+  for (std::size_t w = 0; w < wall_count; ++w) {
+    const PlanarWall& wall = walls_[w];
+    const auto& fields = wall_springs_[w];
+    bool frictional = false;
+    for (const auto& c : wall_coefficients_[w])
+      frictional = frictional || c.friction > 0.0;
+    walls[w] = WallView{wall.normal.x(),
+                        wall.normal.y(),
+                        wall.normal.z(),
+                        wall.offset,
+                        wall.velocity.x(),
+                        wall.velocity.y(),
+                        wall.velocity.z(),
+                        p.field(fields[0]).data(),
+                        p.field(fields[1]).data(),
+                        p.field(fields[2]).data(),
+                        wall_coefficients_[w].data(),
+                        frictional};
+  }
+
   run_in_arena([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 512), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t q = range.begin(); q < range.end(); ++q) {
-        const double radius = p.radius[q];
-        double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-        // As first partner i: +force, torque r_i' (n × F_t).
-        for (std::uint32_t k = pairs.first_begin[q]; k < pairs.first_begin[q + 1]; ++k) {
-          const double lever = radius - pairs.half_overlap[k];
-          fx += pairs.force_x[k];
-          fy += pairs.force_y[k];
-          fz += pairs.force_z[k];
-          tx += lever * pairs.torque_x[k];
-          ty += lever * pairs.torque_y[k];
-          tz += lever * pairs.torque_z[k];
-        }
-        // As second partner j: −force, torque r_j' (n × F_t) (same sense, DESIGN §2).
-        for (std::uint32_t m = pairs.second_begin[q]; m < pairs.second_begin[q + 1]; ++m) {
-          const std::uint32_t k = pairs.second_pairs[m];
-          const double lever = radius - pairs.half_overlap[k];
-          fx -= pairs.force_x[k];
-          fy -= pairs.force_y[k];
-          fz -= pairs.force_z[k];
-          tx += lever * pairs.torque_x[k];
-          ty += lever * pairs.torque_y[k];
-          tz += lever * pairs.torque_z[k];
-        }
-        if (q < free_count_ && !walls_.empty()) {
-          Eigen::Vector3d force(fx, fy, fz), torque(tx, ty, tz);
-          for (std::size_t w = 0; w < walls_.size(); ++w) wall_contact(w, q, history_time_step, finish_step, force, torque);
-          fx = force.x(), fy = force.y(), fz = force.z(), tx = torque.x(), ty = torque.y(), tz = torque.z();
-        }
-        p.force_x[q] = fx;
-        p.force_y[q] = fy;
-        p.force_z[q] = fz;
-        p.torque_x[q] = tx;
-        p.torque_y[q] = ty;
-        p.torque_z[q] = tz;
-        if (finish_step && q < free_count_) {
-          p.velocity_x[q] += half_step * fx * p.inverse_mass[q];
-          p.velocity_y[q] += half_step * fy * p.inverse_mass[q];
-          p.velocity_z[q] += half_step * fz * p.inverse_mass[q];
-          p.angular_velocity_x[q] += half_step * tx * p.inverse_inertia[q];
-          p.angular_velocity_y[q] += half_step * ty * p.inverse_inertia[q];
-          p.angular_velocity_z[q] += half_step * tz * p.inverse_inertia[q];
-        }
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, p.size(), 512),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t q = range.begin(); q < range.end(); ++q) {
+            const double radius = p.radius[q];
+            double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+            // As i: +force, torque r_i' (n × F_t); as j: −force, torque
+            // r_j' (n × F_t), the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
+            for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
+              const std::uint32_t entry = gather_entries[m];
+              const PairResult& r = results[entry >> 1];
+              const double sign = (entry & 1u) != 0u ? -1.0 : 1.0;
+              const double lever = radius - r.half_overlap;
+              force[0] += sign * r.force_x;
+              force[1] += sign * r.force_y;
+              force[2] += sign * r.force_z;
+              torque[0] += lever * r.torque_x;
+              torque[1] += lever * r.torque_y;
+              torque[2] += lever * r.torque_z;
+            }
+            if (q < free_count) {
+              for (std::size_t w = 0; w < wall_count; ++w) {
+                const WallView& wall = walls[w];
+                const double overlap =
+                    radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
+                              wall.normal_z * p.position_z[q] - wall.offset);
+                if (overlap > 0.0) {
+                  wall_contact(wall, p, q, overlap, history_time_step, finish_step, force, torque);
+                } else if (finish_step && wall.frictional) {
+                  // Apart: the wall's spring is forgotten.
+                  wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
+                }
+              }
+            }
+            p.force_x[q] = force[0];
+            p.force_y[q] = force[1];
+            p.force_z[q] = force[2];
+            p.torque_x[q] = torque[0];
+            p.torque_y[q] = torque[1];
+            p.torque_z[q] = torque[2];
+            if (finish_step && q < free_count) {
+              p.velocity_x[q] += half_step * force[0] * p.inverse_mass[q];
+              p.velocity_y[q] += half_step * force[1] * p.inverse_mass[q];
+              p.velocity_z[q] += half_step * force[2] * p.inverse_mass[q];
+              p.angular_velocity_x[q] += half_step * torque[0] * p.inverse_inertia[q];
+              p.angular_velocity_y[q] += half_step * torque[1] * p.inverse_inertia[q];
+              p.angular_velocity_z[q] += half_step * torque[2] * p.inverse_inertia[q];
+            }
+          }
+        });
   });
   times_.gather += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

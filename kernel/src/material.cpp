@@ -17,7 +17,8 @@ double damping_factor_from_restitution(double restitution) {
 namespace {
 void require(bool ok, const std::string& what, double value, const char* allowed) {
   if (!ok) {
-    throw std::invalid_argument(what + " = " + std::to_string(value) + " is out of range; allowed: " + allowed);
+    throw std::invalid_argument(what + " = " + std::to_string(value) +
+                                " is out of range; allowed: " + allowed);
   }
 }
 }  // namespace
@@ -26,15 +27,16 @@ int MaterialTable::add(const Material& material) {
   const std::string prefix = "material '" + material.name + "' ";
   require(material.youngs_modulus > 0.0 && std::isfinite(material.youngs_modulus),
           prefix + "youngs_modulus", material.youngs_modulus, "a finite value > 0 Pa");
-  require(material.poisson_ratio >= 0.0 && material.poisson_ratio < 0.5,
-          prefix + "poisson_ratio", material.poisson_ratio, "0 <= nu < 0.5");
+  require(material.poisson_ratio >= 0.0 && material.poisson_ratio < 0.5, prefix + "poisson_ratio",
+          material.poisson_ratio, "0 <= nu < 0.5");
   require(material.density > 0.0 && std::isfinite(material.density), prefix + "density",
           material.density, "a finite value > 0 kg/m^3");
   const std::size_t old_size = materials_.size();
   const std::size_t new_size = old_size + 1;
   std::vector<Interaction> grown(new_size * new_size);
   for (std::size_t a = 0; a < old_size; ++a)
-    for (std::size_t b = 0; b < old_size; ++b) grown[a * new_size + b] = interactions_[a * old_size + b];
+    for (std::size_t b = 0; b < old_size; ++b)
+      grown[a * new_size + b] = interactions_[a * old_size + b];
   interactions_ = std::move(grown);
   materials_.push_back(material);
   return static_cast<int>(old_size);
@@ -42,8 +44,8 @@ int MaterialTable::add(const Material& material) {
 
 void MaterialTable::check_index(int index, const char* what) const {
   if (index < 0 || index >= size()) {
-    throw std::out_of_range(std::string(what) + " index " + std::to_string(index) + " is not a material (have " +
-                            std::to_string(size()) + ")");
+    throw std::out_of_range(std::string(what) + " index " + std::to_string(index) +
+                            " is not a material (have " + std::to_string(size()) + ")");
   }
 }
 

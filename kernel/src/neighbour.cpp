@@ -36,18 +36,22 @@ CellGrid make_grid(const ParticleStore& particles, const Box& box, double cutoff
   CellGrid grid;
   const std::size_t n = particles.size();
   if (n == 0) return grid;
-  const auto [min_x, max_x] = std::minmax_element(particles.position_x.begin(), particles.position_x.end());
-  const auto [min_y, max_y] = std::minmax_element(particles.position_y.begin(), particles.position_y.end());
-  const auto [min_z, max_z] = std::minmax_element(particles.position_z.begin(), particles.position_z.end());
+  const auto [min_x, max_x] =
+      std::minmax_element(particles.position_x.begin(), particles.position_x.end());
+  const auto [min_y, max_y] =
+      std::minmax_element(particles.position_y.begin(), particles.position_y.end());
+  const auto [min_z, max_z] =
+      std::minmax_element(particles.position_z.begin(), particles.position_z.end());
 
   grid.periodic_x = box.periodic_x;
   double size_x = cutoff;
   if (box.periodic_x) {
     grid.count_x = static_cast<int>(box.length_x / cutoff);
     if (grid.count_x < 3) {
-      throw std::runtime_error("periodic length_x = " + std::to_string(box.length_x) +
-                               " m is shorter than three contact cut-offs (3 x " + std::to_string(cutoff) +
-                               " m: largest diameter plus skin); enlarge the period or shrink the grains");
+      throw std::runtime_error(
+          "periodic length_x = " + std::to_string(box.length_x) +
+          " m is shorter than three contact cut-offs (3 x " + std::to_string(cutoff) +
+          " m: largest diameter plus skin); enlarge the period or shrink the grains");
     }
     size_x = box.length_x / grid.count_x;
     grid.origin_x = 0.0;
@@ -85,7 +89,8 @@ void require_unique_ids(const ParticleStore& particles) {
   std::vector<std::int64_t> ids(particles.id.begin(), particles.id.end());
   std::sort(ids.begin(), ids.end());
   const auto twice = std::adjacent_find(ids.begin(), ids.end());
-  if (twice != ids.end()) throw std::invalid_argument("particle id = " + std::to_string(*twice) + " is used twice");
+  if (twice != ids.end())
+    throw std::invalid_argument("particle id = " + std::to_string(*twice) + " is used twice");
 }
 
 void wrap_positions(ParticleStore& particles, const Box& box) {
@@ -103,17 +108,19 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
   const std::int64_t cells = grid.cell_count();
   std::vector<std::int64_t> key(n);
   for (std::size_t p = 0; p < n; ++p) {
-    const std::int64_t cell = grid.cell_of(particles.position_x[p], particles.position_y[p], particles.position_z[p]);
+    const std::int64_t cell =
+        grid.cell_of(particles.position_x[p], particles.position_y[p], particles.position_z[p]);
     key[p] = (particles.group[p] >= 0 ? cells : 0) + cell;
   }
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
   return order;
 }
 
-void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid, double skin,
-                     PairList& pairs) {
+void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
+                     double skin, PairList& pairs) {
   const std::size_t n = particles.size();
   const std::int64_t cells = grid.cell_count();
 
@@ -121,14 +128,16 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   std::vector<int> cell(n);
   std::vector<std::uint32_t> cell_begin(static_cast<std::size_t>(cells) + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
-    cell[p] = grid.cell_of(particles.position_x[p], particles.position_y[p], particles.position_z[p]);
+    cell[p] =
+        grid.cell_of(particles.position_x[p], particles.position_y[p], particles.position_z[p]);
     ++cell_begin[static_cast<std::size_t>(cell[p]) + 1];
   }
   std::partial_sum(cell_begin.begin(), cell_begin.end(), cell_begin.begin());
   std::vector<std::uint32_t> cell_members(n);
   {
     std::vector<std::uint32_t> fill(cell_begin.begin(), cell_begin.end() - 1);
-    for (std::size_t p = 0; p < n; ++p) cell_members[fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
+    for (std::size_t p = 0; p < n; ++p)
+      cell_members[fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
   }
 
   const double length = box.length_x;
@@ -139,7 +148,8 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
     const int cx = own % grid.count_x;
     const int cy = (own / grid.count_x) % grid.count_y;
     const int cz = own / (grid.count_x * grid.count_y);
-    const double xi = particles.position_x[i], yi = particles.position_y[i], zi = particles.position_z[i];
+    const double xi = particles.position_x[i], yi = particles.position_y[i],
+                 zi = particles.position_z[i];
     const double ri = particles.radius[i];
     const bool member_i = particles.group[i] >= 0;
     for (int oz = -1; oz <= 1; ++oz) {
@@ -159,12 +169,15 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
           for (std::uint32_t m = cell_begin[c]; m < cell_begin[c + 1]; ++m) {
             const std::size_t j = cell_members[m];
             if (j <= i) continue;
-            if (member_i && particles.group[j] >= 0) continue;  // rigid members never meet each other
+            if (member_i && particles.group[j] >= 0)
+              continue;  // rigid members never meet each other
             double dx = particles.position_x[j] - xi;
             double shift = 0.0;
             if (box.periodic_x) {
-              if (dx > half_length) shift = -length;
-              else if (dx < -half_length) shift = length;
+              if (dx > half_length)
+                shift = -length;
+              else if (dx < -half_length)
+                shift = length;
               dx += shift;
             }
             const double dy = particles.position_y[j] - yi, dz = particles.position_z[j] - zi;
@@ -178,37 +191,45 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
 
   // Count, scan, fill: the result does not depend on how TBB splits the work.
   std::vector<std::uint32_t> first_begin(n + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      std::uint32_t count = 0;
-      for_each_partner(i, [&](std::size_t, double) { ++count; });
-      first_begin[i + 1] = count;
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                        std::uint32_t count = 0;
+                        for_each_partner(i, [&](std::size_t, double) { ++count; });
+                        first_begin[i + 1] = count;
+                      }
+                    });
   std::partial_sum(first_begin.begin(), first_begin.end(), first_begin.begin());
   pairs.resize(first_begin[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      std::size_t k = first_begin[i];
-      for_each_partner(i, [&](std::size_t j, double shift) {
-        pairs.first[k] = static_cast<std::int64_t>(i);
-        pairs.second[k] = static_cast<std::int64_t>(j);
-        pairs.shift_x[k] = shift;
-        ++k;
-      });
-    }
-  });
-  pairs.first_begin.assign(first_begin.begin(), first_begin.end());
-
-  // Pairs in which each particle is the second partner, in pair order.
-  pairs.second_begin.assign(n + 1, 0);
-  for (std::size_t k = 0; k < pairs.count; ++k) ++pairs.second_begin[static_cast<std::size_t>(pairs.second[k]) + 1];
-  std::partial_sum(pairs.second_begin.begin(), pairs.second_begin.end(), pairs.second_begin.begin());
-  pairs.second_pairs.assign(pairs.count, 0);
-  std::vector<std::uint32_t> fill(pairs.second_begin.begin(), pairs.second_begin.end() - 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                        std::size_t k = first_begin[i];
+                        for_each_partner(i, [&](std::size_t j, double shift) {
+                          pairs.first[k] = static_cast<std::int64_t>(i);
+                          pairs.second[k] = static_cast<std::int64_t>(j);
+                          pairs.shift_x[k] = shift;
+                          ++k;
+                        });
+                      }
+                    });
+  // Each particle's pairs for the gather, in one list: first those where it is
+  // i (pair order), then those where it is j (pair order); entry = 2k + role.
+  std::vector<std::uint32_t> entries_of(n, 0);
   for (std::size_t k = 0; k < pairs.count; ++k) {
-    pairs.second_pairs[fill[static_cast<std::size_t>(pairs.second[k])]++] = static_cast<std::uint32_t>(k);
+    ++entries_of[static_cast<std::size_t>(pairs.first[k])];
+    ++entries_of[static_cast<std::size_t>(pairs.second[k])];
   }
+  pairs.gather_begin.assign(n + 1, 0);
+  std::partial_sum(entries_of.begin(), entries_of.end(), pairs.gather_begin.begin() + 1);
+  pairs.gather_entries.assign(2 * pairs.count, 0);
+  std::vector<std::uint32_t> fill(pairs.gather_begin.begin(), pairs.gather_begin.end() - 1);
+  for (std::size_t k = 0; k < pairs.count; ++k)
+    pairs.gather_entries[fill[static_cast<std::size_t>(pairs.first[k])]++] =
+        static_cast<std::uint32_t>(2 * k);
+  for (std::size_t k = 0; k < pairs.count; ++k)
+    pairs.gather_entries[fill[static_cast<std::size_t>(pairs.second[k])]++] =
+        static_cast<std::uint32_t>(2 * k + 1);
 }
 
 SavedHistory save_history(const PairList& pairs, const ParticleStore& particles) {
@@ -219,8 +240,8 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
     const std::int64_t b = particles.id[static_cast<std::size_t>(pairs.second[k])];
     // ξ is i's displacement against j: seen from the other side it changes sign.
     const double sign = a < b ? 1.0 : -1.0;
-    history.entries.push_back({std::min(a, b), std::max(a, b), sign * pairs.spring_x[k], sign * pairs.spring_y[k],
-                               sign * pairs.spring_z[k]});
+    history.entries.push_back({std::min(a, b), std::max(a, b), sign * pairs.spring_x[k],
+                               sign * pairs.spring_y[k], sign * pairs.spring_z[k]});
   }
   std::sort(history.entries.begin(), history.entries.end(), [](const auto& l, const auto& r) {
     return l.low_id != r.low_id ? l.low_id < r.low_id : l.high_id < r.high_id;
@@ -230,22 +251,26 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
 
 void restore_history(const SavedHistory& history, PairList& pairs, const ParticleStore& particles) {
   if (history.entries.empty()) return;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs.count, 1024), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      const std::int64_t a = particles.id[static_cast<std::size_t>(pairs.first[k])];
-      const std::int64_t b = particles.id[static_cast<std::size_t>(pairs.second[k])];
-      const std::int64_t low = std::min(a, b), high = std::max(a, b);
-      const auto found = std::lower_bound(history.entries.begin(), history.entries.end(), std::pair{low, high},
-                                          [](const SavedHistory::Entry& e, const std::pair<std::int64_t, std::int64_t>& key) {
-                                            return e.low_id != key.first ? e.low_id < key.first : e.high_id < key.second;
-                                          });
-      if (found == history.entries.end() || found->low_id != low || found->high_id != high) continue;
-      const double sign = a < b ? 1.0 : -1.0;
-      pairs.spring_x[k] = sign * found->x;
-      pairs.spring_y[k] = sign * found->y;
-      pairs.spring_z[k] = sign * found->z;
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, pairs.count, 1024),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t k = range.begin(); k < range.end(); ++k) {
+          const std::int64_t a = particles.id[static_cast<std::size_t>(pairs.first[k])];
+          const std::int64_t b = particles.id[static_cast<std::size_t>(pairs.second[k])];
+          const std::int64_t low = std::min(a, b), high = std::max(a, b);
+          const auto found = std::lower_bound(
+              history.entries.begin(), history.entries.end(), std::pair{low, high},
+              [](const SavedHistory::Entry& e, const std::pair<std::int64_t, std::int64_t>& key) {
+                return e.low_id != key.first ? e.low_id < key.first : e.high_id < key.second;
+              });
+          if (found == history.entries.end() || found->low_id != low || found->high_id != high)
+            continue;
+          const double sign = a < b ? 1.0 : -1.0;
+          pairs.spring_x[k] = sign * found->x;
+          pairs.spring_y[k] = sign * found->y;
+          pairs.spring_z[k] = sign * found->z;
+        }
+      });
 }
 
 }  // namespace gouge::detail

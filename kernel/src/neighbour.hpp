@@ -13,7 +13,7 @@ namespace gouge::detail {
 
 struct CellGrid {
   int count_x = 1, count_y = 1, count_z = 1;
-  double origin_x = 0.0, origin_y = 0.0, origin_z = 0.0;       // m
+  double origin_x = 0.0, origin_y = 0.0, origin_z = 0.0;                    // m
   double inverse_size_x = 0.0, inverse_size_y = 0.0, inverse_size_z = 0.0;  // 1/m
   bool periodic_x = false;
 
@@ -36,11 +36,11 @@ void wrap_positions(ParticleStore& particles, const Box& box);
 // and rigid-group members after them; stable within a cell.
 std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const CellGrid& grid);
 
-// Fills first, second, shift_x, first_begin and second_begin/second_pairs of
+// Fills first, second, shift_x, gather_begin and gather_entries of
 // `pairs` with every pair (i < j) closer than r_i + r_j + skin, excluding pairs
 // of two rigid-group members. Deterministic and parallel (call inside an arena).
-void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid, double skin,
-                     PairList& pairs);
+void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
+                     double skin, PairList& pairs);
 
 // Contact history keyed by the particles' stable ids, so it survives reordering,
 // rebuilds, insertion and removal of particles.

@@ -8,16 +8,16 @@
 #include <cstddef>
 
 #include "gouge/pairs.hpp"
-#include "gouge/particles.hpp"
 #include "gouge/simd.hpp"
+#include "kinematics.hpp"
 
 namespace gouge::detail {
 
 struct PairPassArguments {
   PairList* pairs;
-  const ParticleStore* particles;
-  double history_time_step;  // dt, or 0 for a force evaluation that keeps the history
-  bool store_history;        // false: springs are read, not written
+  const Kinematics* kinematics;  // one record per particle, packed this step
+  double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
+  bool store_history;            // false: springs are read, not written
 };
 
 // Processes pairs [begin, end); both are multiples of pair_padding.

@@ -4,6 +4,7 @@
 // set translation units.
 
 #include <cstdint>
+#include <type_traits>
 
 #include "gouge/contact_law.hpp"
 #include "pair_pass.hpp"
@@ -14,31 +15,129 @@
 
 namespace gouge::detail {
 
+// One partner of each pair in a batch, as lanes.
+template <class Real>
+struct PartnerLanes {
+  Real position_x, position_y, position_z, radius;
+  Real velocity_x, velocity_y, velocity_z;
+  Real spin_x, spin_y, spin_z;
+};
+
 template <class Real>
 struct Lanes;
 
 template <>
 struct Lanes<double> {
-  using Index = std::int64_t;
   static constexpr std::size_t width = 1;
   static double load(const double* p) { return *p; }
-  static Index load_index(const std::int64_t* p) { return *p; }
-  static double gather(const double* base, Index index) { return base[index]; }
   static void store(double* p, double value) { *p = value; }
   static bool none(bool mask) { return !mask; }
+  static PartnerLanes<double> partner(const Kinematics* records, const std::int64_t* index) {
+    const Kinematics& k = records[*index];
+    return {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
+            k.velocity_y, k.velocity_z, k.spin_x,     k.spin_y, k.spin_z};
+  }
+  static void store_results(PairResult* out, double fx, double fy, double fz, double tx, double ty,
+                            double tz, double half_overlap) {
+    *out = PairResult{fx, fy, fz, tx, ty, tz, half_overlap, 0.0};
+  }
 };
 
 #if defined(GOUGE_PAIR_PASS_SIMD)
+// Any instruction set: the records' fields through the stack.
+template <class Real, class Arch>
+PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index, Arch) {
+  constexpr std::size_t width = Real::size;
+  alignas(simd_alignment) double columns[10][width];
+  for (std::size_t lane = 0; lane < width; ++lane) {
+    const Kinematics& k = records[index[lane]];
+    const double values[10] = {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
+                               k.velocity_y, k.velocity_z, k.spin_x,     k.spin_y, k.spin_z};
+    for (int column = 0; column < 10; ++column)
+      columns[column][lane] = values[column];
+  }
+  const auto column = [&](int c) { return Real::load_aligned(columns[c]); };
+  return {column(0), column(1), column(2), column(3), column(4),
+          column(5), column(6), column(7), column(8), column(9)};
+}
+
+#if defined(__AVX2__)
+// Four rows of four doubles (one 32-byte quarter of a record per lane) to four
+// columns: the classic unpack + permute transpose.
+inline void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* columns) {
+  const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+  const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  columns[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  columns[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  columns[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  columns[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+// The twelve columns (x, y, z, r, vx, vy, vz, -, ωx, ωy, ωz, -) of four records.
+inline void load_four_records(const Kinematics* records, const std::int64_t* index,
+                              __m256d* columns) {
+  for (int quarter = 0; quarter < 3; ++quarter) {
+    const auto row = [&](int lane) {
+      return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
+    };
+    transpose4(row(0), row(1), row(2), row(3), columns + 4 * quarter);
+  }
+}
+
+template <class Real>
+PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index,
+                                 xsimd::avx2) {
+  __m256d c[12];
+  load_four_records(records, index, c);
+  return {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[8], c[9], c[10]};
+}
+#endif
+
+#if defined(__AVX512F__)
+template <class Real>
+PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index,
+                                 xsimd::avx512f) {
+  __m256d low[12], high[12];
+  load_four_records(records, index, low);
+  load_four_records(records, index + 4, high);
+  // 128-bit lanes (0, 1) of low, then (0, 1) of high.
+  const auto join = [&](int c) -> Real {
+    return _mm512_shuffle_f64x2(_mm512_zextpd256_pd512(low[c]), _mm512_zextpd256_pd512(high[c]),
+                                0x44);
+  };
+  return {join(0), join(1), join(2), join(3), join(4),
+          join(5), join(6), join(8), join(9), join(10)};
+}
+#endif
+
 template <class Arch>
 struct Lanes<xsimd::batch<double, Arch>> {
   using Real = xsimd::batch<double, Arch>;
-  using Index = xsimd::batch<std::int64_t, Arch>;
   static constexpr std::size_t width = Real::size;
   static Real load(const double* p) { return Real::load_aligned(p); }
-  static Index load_index(const std::int64_t* p) { return Index::load_aligned(p); }
-  static Real gather(const double* base, const Index& index) { return Real::gather(base, index); }
   static void store(double* p, const Real& value) { value.store_aligned(p); }
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
+  static PartnerLanes<Real> partner(const Kinematics* records, const std::int64_t* index) {
+    return load_partners<Real>(records, index, Arch{});
+  }
+
+  // Lanes to records: through the stack, which the compiler keeps in L1.
+  static void store_results(PairResult* out, const Real& fx, const Real& fy, const Real& fz,
+                            const Real& tx, const Real& ty, const Real& tz,
+                            const Real& half_overlap) {
+    alignas(simd_alignment) double lanes[7][width];
+    fx.store_aligned(lanes[0]);
+    fy.store_aligned(lanes[1]);
+    fz.store_aligned(lanes[2]);
+    tx.store_aligned(lanes[3]);
+    ty.store_aligned(lanes[4]);
+    tz.store_aligned(lanes[5]);
+    half_overlap.store_aligned(lanes[6]);
+    for (std::size_t lane = 0; lane < width; ++lane) {
+      out[lane] = PairResult{lanes[0][lane], lanes[1][lane], lanes[2][lane], lanes[3][lane],
+                             lanes[4][lane], lanes[5][lane], lanes[6][lane], 0.0};
+    }
+  }
 };
 #endif
 
@@ -49,29 +148,23 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   using lane::select;
   using lane::sqrt;
   PairList& pairs = *args.pairs;
-  const ParticleStore& particles = *args.particles;
-  const double* position_x = particles.position_x.data();
-  const double* position_y = particles.position_y.data();
-  const double* position_z = particles.position_z.data();
   const Real history_time_step(args.history_time_step);
   const Real zero(0.0);
 
   for (std::size_t k = begin; k < end; k += L::width) {
-    const auto i = L::load_index(&pairs.first[k]);
-    const auto j = L::load_index(&pairs.second[k]);
+    const PartnerLanes<Real> i = L::partner(args.kinematics, &pairs.first[k]);
+    const PartnerLanes<Real> j = L::partner(args.kinematics, &pairs.second[k]);
     // Separation x_j − x_i under the pair's periodic image.
-    const Real dx = L::gather(position_x, j) - L::gather(position_x, i) + L::load(&pairs.shift_x[k]);
-    const Real dy = L::gather(position_y, j) - L::gather(position_y, i);
-    const Real dz = L::gather(position_z, j) - L::gather(position_z, i);
+    const Real dx = j.position_x - i.position_x + L::load(&pairs.shift_x[k]);
+    const Real dy = j.position_y - i.position_y;
+    const Real dz = j.position_z - i.position_z;
     const Real distance_squared = dx * dx + dy * dy + dz * dz;
     const Real radius_sum = L::load(&pairs.radius_sum[k]);
     const auto touching = distance_squared < radius_sum * radius_sum;
 
     if (L::none(touching)) {  // the common case for a batch of pairs within the skin only
-      for (double* out : {&pairs.force_x[k], &pairs.force_y[k], &pairs.force_z[k], &pairs.torque_x[k],
-                          &pairs.torque_y[k], &pairs.torque_z[k], &pairs.half_overlap[k]}) {
-        L::store(out, zero);
-      }
+      for (std::size_t lane = 0; lane < L::width; ++lane)
+        pairs.results[k + lane] = PairResult{};
       if (args.store_history) {
         L::store(&pairs.spring_x[k], zero);
         L::store(&pairs.spring_y[k], zero);
@@ -90,20 +183,14 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     const Real half_overlap = select(touching, Real(0.5) * in.overlap, zero);
 
     // u = v_i − v_j + (r_i' ω_i + r_j' ω_j) × n, with lever arms r' = r − δ/2.
-    const Real lever_i = L::gather(particles.radius.data(), i) - half_overlap;
-    const Real lever_j = L::gather(particles.radius.data(), j) - half_overlap;
-    const Real spin_x = lever_i * L::gather(particles.angular_velocity_x.data(), i) +
-                        lever_j * L::gather(particles.angular_velocity_x.data(), j);
-    const Real spin_y = lever_i * L::gather(particles.angular_velocity_y.data(), i) +
-                        lever_j * L::gather(particles.angular_velocity_y.data(), j);
-    const Real spin_z = lever_i * L::gather(particles.angular_velocity_z.data(), i) +
-                        lever_j * L::gather(particles.angular_velocity_z.data(), j);
-    in.velocity_x = L::gather(particles.velocity_x.data(), i) - L::gather(particles.velocity_x.data(), j) +
-                    spin_y * in.normal_z - spin_z * in.normal_y;
-    in.velocity_y = L::gather(particles.velocity_y.data(), i) - L::gather(particles.velocity_y.data(), j) +
-                    spin_z * in.normal_x - spin_x * in.normal_z;
-    in.velocity_z = L::gather(particles.velocity_z.data(), i) - L::gather(particles.velocity_z.data(), j) +
-                    spin_x * in.normal_y - spin_y * in.normal_x;
+    const Real lever_i = i.radius - half_overlap;
+    const Real lever_j = j.radius - half_overlap;
+    const Real spin_x = lever_i * i.spin_x + lever_j * j.spin_x;
+    const Real spin_y = lever_i * i.spin_y + lever_j * j.spin_y;
+    const Real spin_z = lever_i * i.spin_z + lever_j * j.spin_z;
+    in.velocity_x = i.velocity_x - j.velocity_x + spin_y * in.normal_z - spin_z * in.normal_y;
+    in.velocity_y = i.velocity_y - j.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
+    in.velocity_z = i.velocity_z - j.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
 
     ContactCoefficients<Real> coefficients;
     coefficients.stiffness = L::load(&pairs.stiffness[k]);
@@ -114,20 +201,16 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     TangentialSpring<Real> spring{L::load(&pairs.spring_x[k]), L::load(&pairs.spring_y[k]),
                                   L::load(&pairs.spring_z[k])};
 
-    const ContactOutput<Real> out = hertz_mindlin(in, coefficients, spring, history_time_step, touching);
+    const ContactOutput<Real> out =
+        hertz_mindlin(in, coefficients, spring, history_time_step, touching);
 
     if (args.store_history) {
       L::store(&pairs.spring_x[k], spring.x);
       L::store(&pairs.spring_y[k], spring.y);
       L::store(&pairs.spring_z[k], spring.z);
     }
-    L::store(&pairs.force_x[k], out.force_x);
-    L::store(&pairs.force_y[k], out.force_y);
-    L::store(&pairs.force_z[k], out.force_z);
-    L::store(&pairs.torque_x[k], out.torque_x);
-    L::store(&pairs.torque_y[k], out.torque_y);
-    L::store(&pairs.torque_z[k], out.torque_z);
-    L::store(&pairs.half_overlap[k], half_overlap);
+    L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
+                     out.torque_y, out.torque_z, half_overlap);
   }
 }
 

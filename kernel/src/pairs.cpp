@@ -5,12 +5,13 @@ namespace gouge {
 void PairList::resize(std::size_t real_count) {
   count = real_count;
   const std::size_t padded = (real_count + pair_padding - 1) / pair_padding * pair_padding;
-  for (auto* array : {&first, &second}) array->assign(padded, 0);
+  for (auto* array : {&first, &second})
+    array->assign(padded, 0);
   for (auto* array : {&shift_x, &stiffness, &damping, &tangential_stiffness_ratio,
-                      &tangential_damping_ratio, &friction, &spring_x, &spring_y, &spring_z, &force_x,
-                      &force_y, &force_z, &torque_x, &torque_y, &torque_z, &half_overlap}) {
+                      &tangential_damping_ratio, &friction, &spring_x, &spring_y, &spring_z}) {
     array->assign(padded, 0.0);
   }
+  results.assign(padded, PairResult{});
   // Padding entries pair particle 0 with itself at contact
   // distance 0, so d² < (r_i + r_j)² never holds and they contribute nothing.
   radius_sum.assign(padded, 0.0);

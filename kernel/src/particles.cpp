@@ -8,16 +8,17 @@ namespace gouge {
 
 template <class Visitor>
 void ParticleStore::for_each_array(Visitor&& visit) {
-  for (auto* array : {&position_x, &position_y, &position_z, &velocity_x, &velocity_y, &velocity_z,
-                      &angular_velocity_x, &angular_velocity_y, &angular_velocity_z, &force_x, &force_y,
-                      &force_z, &torque_x, &torque_y, &torque_z, &radius, &inverse_mass,
-                      &inverse_inertia}) {
+  for (auto* array :
+       {&position_x, &position_y, &position_z, &velocity_x, &velocity_y, &velocity_z,
+        &angular_velocity_x, &angular_velocity_y, &angular_velocity_z, &force_x, &force_y, &force_z,
+        &torque_x, &torque_y, &torque_z, &radius, &inverse_mass, &inverse_inertia}) {
     visit(*array);
   }
   visit(material);
   visit(group);
   visit(id);
-  for (auto& field : fields_) visit(field.values);
+  for (auto& field : fields_)
+    visit(field.values);
 }
 
 void ParticleStore::append(const ParticleSpec& spec, double density) {
@@ -25,13 +26,15 @@ void ParticleStore::append(const ParticleSpec& spec, double density) {
     throw std::invalid_argument("particle radius = " + std::to_string(spec.radius) +
                                 " m is out of range; allowed: a finite value > 0");
   }
-  if (!spec.position.allFinite() || !spec.velocity.allFinite() || !spec.angular_velocity.allFinite()) {
+  if (!spec.position.allFinite() || !spec.velocity.allFinite() ||
+      !spec.angular_velocity.allFinite()) {
     throw std::invalid_argument("particle position, velocity and angular velocity must be finite");
   }
   const std::int64_t identifier = spec.id >= 0 ? spec.id : next_id_;
   next_id_ = std::max(next_id_, identifier + 1);
   const bool rigid_member = spec.group >= 0;
-  const double mass = 4.0 / 3.0 * std::numbers::pi * spec.radius * spec.radius * spec.radius * density;
+  const double mass =
+      4.0 / 3.0 * std::numbers::pi * spec.radius * spec.radius * spec.radius * density;
 
   position_x.push_back(spec.position.x());
   position_y.push_back(spec.position.y());
@@ -42,7 +45,8 @@ void ParticleStore::append(const ParticleSpec& spec, double density) {
   angular_velocity_x.push_back(rigid_member ? 0.0 : spec.angular_velocity.x());
   angular_velocity_y.push_back(rigid_member ? 0.0 : spec.angular_velocity.y());
   angular_velocity_z.push_back(rigid_member ? 0.0 : spec.angular_velocity.z());
-  for (auto* array : {&force_x, &force_y, &force_z, &torque_x, &torque_y, &torque_z}) array->push_back(0.0);
+  for (auto* array : {&force_x, &force_y, &force_z, &torque_x, &torque_y, &torque_z})
+    array->push_back(0.0);
   radius.push_back(spec.radius);
   inverse_mass.push_back(rigid_member ? 0.0 : 1.0 / mass);
   // Solid sphere: I = 2/5 m r².
@@ -50,11 +54,13 @@ void ParticleStore::append(const ParticleSpec& spec, double density) {
   material.push_back(spec.material);
   group.push_back(spec.group);
   id.push_back(identifier);
-  for (auto& field : fields_) field.values.push_back(field.initial_value);
+  for (auto& field : fields_)
+    field.values.push_back(field.initial_value);
 }
 
 int ParticleStore::add_field(const std::string& name, double initial_value) {
-  if (field_index(name) >= 0) throw std::invalid_argument("particle field '" + name + "' exists already");
+  if (field_index(name) >= 0)
+    throw std::invalid_argument("particle field '" + name + "' exists already");
   fields_.push_back(Field{name, initial_value, AlignedVector<double>(size(), initial_value)});
   return static_cast<int>(fields_.size()) - 1;
 }
@@ -68,7 +74,8 @@ int ParticleStore::field_index(const std::string& name) const {
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
   for_each_array([&](auto& array) {
     auto reordered = array;
-    for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = array[order[k]];
+    for (std::size_t k = 0; k < order.size(); ++k)
+      reordered[k] = array[order[k]];
     array.swap(reordered);
   });
 }

@@ -32,11 +32,16 @@ ForceKernel best_force_kernel() {
 
 std::string force_kernel_name(ForceKernel kernel) {
   switch (kernel) {
-    case ForceKernel::automatic: return "auto";
-    case ForceKernel::scalar: return "scalar";
-    case ForceKernel::sse4_2: return "sse4.2";
-    case ForceKernel::avx2: return "avx2";
-    case ForceKernel::avx512: return "avx512";
+    case ForceKernel::automatic:
+      return "auto";
+    case ForceKernel::scalar:
+      return "scalar";
+    case ForceKernel::sse4_2:
+      return "sse4.2";
+    case ForceKernel::avx2:
+      return "avx2";
+    case ForceKernel::avx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -52,20 +57,28 @@ ForceKernel parse_force_kernel(const std::string& name) {
 
 int force_kernel_width(ForceKernel kernel) {
   switch (kernel) {
-    case ForceKernel::sse4_2: return 2;
-    case ForceKernel::avx2: return 4;
-    case ForceKernel::avx512: return 8;
-    default: return 1;
+    case ForceKernel::sse4_2:
+      return 2;
+    case ForceKernel::avx2:
+      return 4;
+    case ForceKernel::avx512:
+      return 8;
+    default:
+      return 1;
   }
 }
 
 namespace detail {
 PairPassFunction pair_pass_function(ForceKernel kernel) {
   switch (kernel) {
-    case ForceKernel::sse4_2: return pair_pass_sse4_2;
-    case ForceKernel::avx2: return pair_pass_avx2;
-    case ForceKernel::avx512: return pair_pass_avx512;
-    default: return pair_pass_scalar;
+    case ForceKernel::sse4_2:
+      return pair_pass_sse4_2;
+    case ForceKernel::avx2:
+      return pair_pass_avx2;
+    case ForceKernel::avx512:
+      return pair_pass_avx512;
+    default:
+      return pair_pass_scalar;
   }
 }
 }  // namespace detail

@@ -7,11 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include <tbb/info.h>
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include "gouge/coefficients.hpp"
+#include "kinematics.hpp"
 #include "neighbour.hpp"
 #include "pair_pass.hpp"
 #include "thread_arena.hpp"
@@ -37,13 +38,16 @@ Simulation::Simulation(const SimulationSettings& settings, MaterialTable materia
     : settings_(settings), materials_(std::move(materials)) {
   require_positive(settings_.time_step, "time_step", "s");
   if (!(settings_.skin >= 0.0) || !std::isfinite(settings_.skin)) {
-    throw std::invalid_argument("skin = " + std::to_string(settings_.skin) + " m is out of range; allowed: >= 0");
+    throw std::invalid_argument("skin = " + std::to_string(settings_.skin) +
+                                " m is out of range; allowed: >= 0");
   }
   if (settings_.box.periodic_x) require_positive(settings_.box.length_x, "box.length_x", "m");
-  if (materials_.size() == 0) throw std::invalid_argument("the material table is empty; add at least one material");
+  if (materials_.size() == 0)
+    throw std::invalid_argument("the material table is empty; add at least one material");
   const int count = materials_.size();
   for (int a = 0; a < count; ++a)
-    for (int b = 0; b < count; ++b) pair_constants_.push_back(materials_.pair(a, b));
+    for (int b = 0; b < count; ++b)
+      pair_constants_.push_back(materials_.pair(a, b));
   set_threads(settings_.threads);
   set_force_kernel(settings_.force_kernel);
 }
@@ -51,7 +55,9 @@ Simulation::Simulation(const SimulationSettings& settings, MaterialTable materia
 Simulation::~Simulation() = default;
 
 void Simulation::set_threads(int threads) {
-  if (threads < 0) throw std::invalid_argument("threads = " + std::to_string(threads) + " is out of range; allowed: >= 0");
+  if (threads < 0)
+    throw std::invalid_argument("threads = " + std::to_string(threads) +
+                                " is out of range; allowed: >= 0");
   threads_ = threads == 0 ? tbb::info::default_concurrency() : threads;
   arena_ = std::make_unique<ThreadArena>(threads_);
 }
@@ -59,7 +65,8 @@ void Simulation::set_threads(int threads) {
 void Simulation::set_force_kernel(ForceKernel kernel) {
   const ForceKernel resolved = kernel == ForceKernel::automatic ? best_force_kernel() : kernel;
   if (!force_kernel_available(resolved)) {
-    throw std::invalid_argument("force kernel '" + force_kernel_name(resolved) + "' does not run on this processor; best is '" +
+    throw std::invalid_argument("force kernel '" + force_kernel_name(resolved) +
+                                "' does not run on this processor; best is '" +
                                 force_kernel_name(best_force_kernel()) + "'");
   }
   kernel_ = resolved;
@@ -72,12 +79,14 @@ void Simulation::set_time_step(double time_step) {
 
 std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
   if (spec.material < 0 || spec.material >= materials_.size()) {
-    throw std::invalid_argument("particle material = " + std::to_string(spec.material) + " is not a material index (have " +
+    throw std::invalid_argument("particle material = " + std::to_string(spec.material) +
+                                " is not a material index (have " +
                                 std::to_string(materials_.size()) + ")");
   }
   if (spec.group >= static_cast<int>(groups_.size())) {
-    throw std::invalid_argument("particle group = " + std::to_string(spec.group) + " is not a rigid group (have " +
-                                std::to_string(groups_.size()) + "); add the group first");
+    throw std::invalid_argument("particle group = " + std::to_string(spec.group) +
+                                " is not a rigid group (have " + std::to_string(groups_.size()) +
+                                "); add the group first");
   }
   particles_.append(spec, materials_.material(spec.material).density);
   invalidate();
@@ -88,7 +97,9 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
   std::vector<bool> remove(particles_.size(), false);
   for (std::int64_t identifier : ids) {
     const std::int64_t index = index_of(identifier);
-    if (index < 0) throw std::invalid_argument("particle id = " + std::to_string(identifier) + " does not exist");
+    if (index < 0)
+      throw std::invalid_argument("particle id = " + std::to_string(identifier) +
+                                  " does not exist");
     remove[static_cast<std::size_t>(index)] = true;
   }
   // Keep the pair list readable for the history transfer at the next rebuild
@@ -114,10 +125,14 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
 
 int Simulation::add_wall(const PlanarWall& wall) {
   const double length = wall.normal.norm();
-  if (!(length > 0.0) || !wall.normal.allFinite()) throw std::invalid_argument("wall '" + wall.name + "' normal must be a finite non-zero vector");
+  if (!(length > 0.0) || !wall.normal.allFinite())
+    throw std::invalid_argument("wall '" + wall.name + "' normal must be a finite non-zero vector");
   if (wall.material < 0 || wall.material >= materials_.size()) {
-    throw std::invalid_argument("wall '" + wall.name + "' material = " + std::to_string(wall.material) + " is not a material index");
+    throw std::invalid_argument("wall '" + wall.name + "' material = " +
+                                std::to_string(wall.material) + " is not a material index");
   }
+  if (walls_.size() >= max_walls)
+    throw std::invalid_argument("a simulation has at most " + std::to_string(max_walls) + " walls");
   PlanarWall unit = wall;
   unit.normal /= length;
   walls_.push_back(unit);
@@ -128,10 +143,13 @@ int Simulation::add_wall(const PlanarWall& wall) {
   return static_cast<int>(walls_.size()) - 1;
 }
 
-std::array<int, 3> Simulation::wall_spring_fields(int wall) const { return wall_springs_.at(static_cast<std::size_t>(wall)); }
+std::array<int, 3> Simulation::wall_spring_fields(int wall) const {
+  return wall_springs_.at(static_cast<std::size_t>(wall));
+}
 
 int Simulation::add_group(const RigidGroup& group) {
-  if (group.motion == RigidGroup::Motion::force_driven) require_positive(group.mass, "rigid group mass", "kg");
+  if (group.motion == RigidGroup::Motion::force_driven)
+    require_positive(group.mass, "rigid group mass", "kg");
   groups_.push_back(group);
   return static_cast<int>(groups_.size()) - 1;
 }
@@ -144,6 +162,7 @@ std::int64_t Simulation::index_of(std::int64_t identifier) const {
 void Simulation::invalidate() {
   rebuild_due_ = true;
   forces_due_ = true;
+  kinematics_current_ = false;
 }
 
 void Simulation::rebuild() {
@@ -153,11 +172,13 @@ void Simulation::rebuild() {
     const detail::SavedHistory history = detail::save_history(pairs_, particles_);
     detail::wrap_positions(particles_, settings_.box);
     double largest_radius = 0.0;
-    for (double r : particles_.radius) largest_radius = std::max(largest_radius, r);
-    const detail::CellGrid grid = detail::make_grid(particles_, settings_.box, 2.0 * largest_radius + settings_.skin);
+    for (double r : particles_.radius)
+      largest_radius = std::max(largest_radius, r);
+    const detail::CellGrid grid =
+        detail::make_grid(particles_, settings_.box, 2.0 * largest_radius + settings_.skin);
     particles_.permute(detail::spatial_order(particles_, grid));
-    free_count_ = static_cast<std::size_t>(
-        std::count_if(particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
+    free_count_ = static_cast<std::size_t>(std::count_if(
+        particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
     detail::restore_history(history, pairs_, particles_);
     refresh_coefficients();
@@ -166,6 +187,7 @@ void Simulation::rebuild() {
   built_y_ = particles_.position_y;
   built_z_ = particles_.position_z;
   rebuild_due_ = false;
+  kinematics_current_ = false;  // particles were reordered
   ++times_.rebuilds;
   times_.neighbour += seconds_since(start);
 }
@@ -174,10 +196,11 @@ void Simulation::refresh_coefficients() {
   const int materials = materials_.size();
   const auto& p = particles_;
   for (std::size_t k = 0; k < pairs_.count; ++k) {
-    const auto i = static_cast<std::size_t>(pairs_.first[k]), j = static_cast<std::size_t>(pairs_.second[k]);
-    const ContactCoefficients<double> c =
-        pair_coefficients(pair_constants_[static_cast<std::size_t>(p.material[i] * materials + p.material[j])], p.radius[i],
-                          p.radius[j], p.inverse_mass[i], p.inverse_mass[j]);
+    const auto i = static_cast<std::size_t>(pairs_.first[k]),
+               j = static_cast<std::size_t>(pairs_.second[k]);
+    const ContactCoefficients<double> c = pair_coefficients(
+        pair_constants_[static_cast<std::size_t>(p.material[i] * materials + p.material[j])],
+        p.radius[i], p.radius[j], p.inverse_mass[i], p.inverse_mass[j]);
     pairs_.radius_sum[k] = p.radius[i] + p.radius[j];
     pairs_.stiffness[k] = c.stiffness;
     pairs_.damping[k] = c.damping;
@@ -190,8 +213,9 @@ void Simulation::refresh_coefficients() {
     auto& coefficients = wall_coefficients_[w];
     coefficients.resize(free_count_);
     for (std::size_t q = 0; q < free_count_; ++q) {
-      coefficients[q] = pair_coefficients(pair_constants_[static_cast<std::size_t>(p.material[q] * materials + walls_[w].material)],
-                                          p.radius[q], std::numeric_limits<double>::infinity(), p.inverse_mass[q], 0.0);
+      coefficients[q] = pair_coefficients(
+          pair_constants_[static_cast<std::size_t>(p.material[q] * materials + walls_[w].material)],
+          p.radius[q], std::numeric_limits<double>::infinity(), p.inverse_mass[q], 0.0);
     }
   }
 }
@@ -208,7 +232,8 @@ void Simulation::step() {
 }
 
 void Simulation::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  for (std::int64_t s = 0; s < steps; ++s)
+    step();
 }
 
 void Simulation::compute_forces() {
@@ -221,7 +246,9 @@ void Simulation::compute_forces() {
 
 void Simulation::pair_forces(bool advance_history) {
   const auto start = std::chrono::steady_clock::now();
-  const detail::PairPassArguments args{&pairs_, &particles_, advance_history ? settings_.time_step : 0.0, advance_history};
+  if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
+  const detail::PairPassArguments args{
+      &pairs_, kinematics_.data(), advance_history ? settings_.time_step : 0.0, advance_history};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   const std::size_t padded = pairs_.padded_count();
   constexpr std::size_t chunk = 64 * pair_padding;  // pairs per task
@@ -231,14 +258,35 @@ void Simulation::pair_forces(bool advance_history) {
                         pass(args, range.begin() * chunk, std::min(padded, range.end() * chunk));
                       });
   });
+  kinematics_current_ = false;  // the gather changes velocities next
   times_.force += seconds_since(start);
 }
 
+void Simulation::pack_kinematics() {
+  const ParticleStore& p = particles_;
+  kinematics_.resize(p.size());
+  detail::Kinematics* records = kinematics_.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 2048),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t q = range.begin(); q < range.end(); ++q) {
+                        records[q] =
+                            detail::Kinematics{p.position_x[q],         p.position_y[q],
+                                               p.position_z[q],         p.radius[q],
+                                               p.velocity_x[q],         p.velocity_y[q],
+                                               p.velocity_z[q],         0.0,
+                                               p.angular_velocity_x[q], p.angular_velocity_y[q],
+                                               p.angular_velocity_z[q], 0.0};
+                      }
+                    });
+}
+
 void Simulation::update_groups_after_forces(bool finish_step) {
-  for (auto& group : groups_) group.contact_force.setZero();
+  for (auto& group : groups_)
+    group.contact_force.setZero();
   for (std::size_t p = free_count_; p < particles_.size(); ++p) {
     RigidGroup& group = groups_[static_cast<std::size_t>(particles_.group[p])];
-    group.contact_force += Eigen::Vector3d(particles_.force_x[p], particles_.force_y[p], particles_.force_z[p]);
+    group.contact_force +=
+        Eigen::Vector3d(particles_.force_x[p], particles_.force_y[p], particles_.force_z[p]);
   }
   if (!finish_step) return;
   const double half_step = 0.5 * settings_.time_step;
@@ -246,7 +294,8 @@ void Simulation::update_groups_after_forces(bool finish_step) {
     if (group.motion != RigidGroup::Motion::force_driven) continue;
     const Eigen::Vector3d acceleration = (group.contact_force + group.external_force) / group.mass;
     for (int axis = 0; axis < 3; ++axis)
-      if (group.free_axes[static_cast<std::size_t>(axis)]) group.velocity[axis] += half_step * acceleration[axis];
+      if (group.free_axes[static_cast<std::size_t>(axis)])
+        group.velocity[axis] += half_step * acceleration[axis];
   }
 }
 

@@ -20,7 +20,8 @@ struct AlignedAllocator {
 
   T* allocate(std::size_t count) {
     // std::aligned_alloc needs a size that is a multiple of the alignment.
-    const std::size_t bytes = (count * sizeof(T) + simd_alignment - 1) / simd_alignment * simd_alignment;
+    const std::size_t bytes =
+        (count * sizeof(T) + simd_alignment - 1) / simd_alignment * simd_alignment;
     void* memory = std::aligned_alloc(simd_alignment, bytes == 0 ? simd_alignment : bytes);
     if (memory == nullptr) throw std::bad_alloc();
     return static_cast<T*>(memory);

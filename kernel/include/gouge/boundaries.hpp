@@ -20,9 +20,9 @@ struct Box {
 // so μ = 0 gives a frictionless wall and μ > 0 a frictional one with history.
 struct PlanarWall {
   std::string name;
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();     // unit, pointing into the domain
-  double offset = 0.0;                                   // m
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();    // m/s, in-plane motion of the surface
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, pointing into the domain
+  double offset = 0.0;                                 // m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, in-plane motion of the surface
   int material = 0;
 };
 
@@ -40,8 +40,9 @@ struct RigidGroup {
   std::array<bool, 3> free_axes = {false, false, false};     // for force_driven
 
   // Outputs, updated every step.
-  Eigen::Vector3d contact_force = Eigen::Vector3d::Zero();  // N, sum of the grains' forces on the members
-  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();   // m, since the group was added
+  Eigen::Vector3d contact_force =
+      Eigen::Vector3d::Zero();  // N, sum of the grains' forces on the members
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // m, since the group was added
 };
 
 }  // namespace gouge

@@ -13,8 +13,8 @@ namespace gouge {
 // Geometry and kinematics of one contact between body i and body j.
 template <class Real>
 struct ContactInput {
-  Real normal_x, normal_y, normal_z;     // n, unit vector from i to j
-  Real overlap;                          // δ = r_i + r_j − |x_j − x_i|, m (> 0 in contact)
+  Real normal_x, normal_y, normal_z;        // n, unit vector from i to j
+  Real overlap;                             // δ = r_i + r_j − |x_j − x_i|, m (> 0 in contact)
   Real velocity_x, velocity_y, velocity_z;  // u, velocity of i's contact point relative to j's, m/s
 };
 
@@ -41,9 +41,10 @@ struct TangentialSpring {
 
 template <class Real>
 struct ContactOutput {
-  Real force_x, force_y, force_z;    // total force on i, N; −force acts on j
-  Real torque_x, torque_y, torque_z;  // n × F_t, N; the torque on i is r_i' (n × F_t), on j r_j' (n × F_t)
-  Real normal_force;                 // F_n, N (positive is repulsive)
+  Real force_x, force_y, force_z;  // total force on i, N; −force acts on j
+  Real torque_x, torque_y,
+      torque_z;       // n × F_t, N; the torque on i is r_i' (n × F_t), on j r_j' (n × F_t)
+  Real normal_force;  // F_n, N (positive is repulsive)
 };
 
 // Elastic energy of the contact, J: U = 2/5 k_n δ² + ½ k_t |ξ|².
@@ -74,13 +75,13 @@ ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoe
   // Lanes out of contact are evaluated with δ = 0 so that nothing below is NaN.
   const Real overlap = select(touching, in.overlap, zero);
   const Real root_overlap = sqrt(overlap);
-  const Real normal_stiffness = k.stiffness * root_overlap;        // k_n, N/m
-  const Real normal_damping = k.damping * sqrt(root_overlap);      // γ_n, kg/s
+  const Real normal_stiffness = k.stiffness * root_overlap;    // k_n, N/m
+  const Real normal_damping = k.damping * sqrt(root_overlap);  // γ_n, kg/s
 
   // Normal: F_n = k_n δ + γ_n (u·n). Like LIGGGHTS it is not clamped at zero, so
   // a separating, strongly damped contact may pull briefly (attractive F_n).
-  const Real approach = in.velocity_x * in.normal_x + in.velocity_y * in.normal_y +
-                        in.velocity_z * in.normal_z;
+  const Real approach =
+      in.velocity_x * in.normal_x + in.velocity_y * in.normal_y + in.velocity_z * in.normal_z;
   const Real normal_force = normal_stiffness * overlap + normal_damping * approach;
 
   // Tangential relative velocity u_t = u − (u·n) n.

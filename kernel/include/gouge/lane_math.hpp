@@ -11,8 +11,14 @@ namespace gouge::lane {
 inline double select(bool condition, double if_true, double if_false) {
   return condition ? if_true : if_false;
 }
-inline double sqrt(double value) { return std::sqrt(value); }
-inline double abs(double value) { return std::fabs(value); }
-inline double max(double a, double b) { return a > b ? a : b; }
+inline double sqrt(double value) {
+  return std::sqrt(value);
+}
+inline double abs(double value) {
+  return std::fabs(value);
+}
+inline double max(double a, double b) {
+  return a > b ? a : b;
+}
 
 }  // namespace gouge::lane

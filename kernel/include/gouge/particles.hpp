@@ -20,7 +20,7 @@ struct ParticleSpec {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s
   double radius = 0.0;                                         // m
   int material = 0;                                            // index into the MaterialTable
-  int group = -1;       // rigid group index, or -1 for a free grain
+  int group = -1;        // rigid group index, or -1 for a free grain
   std::int64_t id = -1;  // stable identifier; -1 assigns the next free one
 };
 
@@ -33,12 +33,12 @@ class ParticleStore {
   AlignedVector<double> force_x, force_y, force_z;     // N, total on the particle
   AlignedVector<double> torque_x, torque_y, torque_z;  // N·m
   // Properties.
-  AlignedVector<double> radius;            // m
-  AlignedVector<double> inverse_mass;      // 1/kg; 0 for rigid-group members
-  AlignedVector<double> inverse_inertia;   // 1/(kg m²), I = 2/5 m r²; 0 for members
-  AlignedVector<std::int32_t> material;    // material index
-  AlignedVector<std::int32_t> group;       // rigid group, −1 for free grains
-  AlignedVector<std::int64_t> id;          // stable identifier
+  AlignedVector<double> radius;           // m
+  AlignedVector<double> inverse_mass;     // 1/kg; 0 for rigid-group members
+  AlignedVector<double> inverse_inertia;  // 1/(kg m²), I = 2/5 m r²; 0 for members
+  AlignedVector<std::int32_t> material;   // material index
+  AlignedVector<std::int32_t> group;      // rigid group, −1 for free grains
+  AlignedVector<std::int64_t> id;         // stable identifier
 
   std::size_t size() const { return id.size(); }
 
@@ -51,11 +51,15 @@ class ParticleStore {
   // when the kernel reorders, adds or removes them. Returns the field index.
   int add_field(const std::string& name, double initial_value = 0.0);
   int field_index(const std::string& name) const;  // −1 when absent
-  AlignedVector<double>& field(int index) { return fields_[static_cast<std::size_t>(index)].values; }
+  AlignedVector<double>& field(int index) {
+    return fields_[static_cast<std::size_t>(index)].values;
+  }
   const AlignedVector<double>& field(int index) const {
     return fields_[static_cast<std::size_t>(index)].values;
   }
-  const std::string& field_name(int index) const { return fields_[static_cast<std::size_t>(index)].name; }
+  const std::string& field_name(int index) const {
+    return fields_[static_cast<std::size_t>(index)].name;
+  }
   int field_count() const { return static_cast<int>(fields_.size()); }
 
   // Reorders every array: new index k holds the particle at old index order[k].

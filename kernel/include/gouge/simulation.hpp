@@ -24,6 +24,14 @@
 
 namespace gouge {
 
+namespace detail {
+struct Kinematics;  // kernel/src/kinematics.hpp
+}
+
+// Planar walls a simulation may have (a small fixed number keeps the per-step
+// gather free of allocation).
+inline constexpr std::size_t max_walls = 16;
+
 struct SimulationSettings {
   double time_step = 1e-8;  // s
   double skin = 10e-6;      // m, Verlet skin
@@ -86,8 +94,9 @@ class Simulation {
 
   // Observables (read only; they never change the trajectory).
   double kinetic_energy() const;  // J, translational + rotational of free grains
-  double elastic_energy() const;  // J, stored in pair and wall contacts, U = 2/5 k_n δ² + ½ k_t |ξ|²
-  Eigen::Vector3d momentum() const;  // kg m/s, free grains
+  double elastic_energy()
+      const;  // J, stored in pair and wall contacts, U = 2/5 k_n δ² + ½ k_t |ξ|²
+  Eigen::Vector3d momentum() const;    // kg m/s, free grains
   std::int64_t contact_count() const;  // pair contacts (δ > 0), walls excluded
 
   const PhaseTimes& phase_times() const { return times_; }
@@ -102,8 +111,7 @@ class Simulation {
  private:
   void rebuild();
   void refresh_coefficients();
-  double wall_contact(std::size_t wall, std::size_t particle, double history_time_step, bool store_history,
-                      Eigen::Vector3d& force, Eigen::Vector3d& torque);
+  void pack_kinematics();
   void integrate_first_half();
   void pair_forces(bool advance_history);
   void gather_and_finish(bool finish_step);
@@ -124,6 +132,9 @@ class Simulation {
   std::size_t free_count_ = 0;  // free grains occupy [0, free_count_), members the rest
 
   AlignedVector<double> built_x_, built_y_, built_z_;  // positions at the last build
+  // What the pair pass reads of each particle, packed every step (kernel/src/kinematics.hpp).
+  AlignedVector<detail::Kinematics> kinematics_;
+  bool kinematics_current_ = false;  // whether kinematics_ matches the particle arrays
   bool rebuild_due_ = true;
   bool forces_due_ = true;
   double time_ = 0.0;
