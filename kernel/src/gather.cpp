@@ -5,9 +5,6 @@
 
 #include <array>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "gouge/simulation.hpp"
 #include "thread_arena.hpp"
 
@@ -29,8 +26,11 @@ struct WallView {
 
 // The wall as body j: a flat, infinitely massive plane moving with its velocity,
 // for a particle that overlaps it by δ > 0. Adds the force and torque.
-void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q, double overlap,
-                  double history_time_step, bool store_history, double force[3], double torque[3]) {
+// Not inlined: it is rare, and inlined it crowds the gather loop's registers
+// (measured: the accumulators spilled to the stack, gather 30 → 39 ns per grain-step).
+[[gnu::noinline]] void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q,
+                                    double overlap, double history_time_step, bool store_history,
+                                    double force[3], double torque[3]) {
   // n from the particle to the wall is −(wall normal); lever to the overlap centre r − δ/2.
   const double nx = -wall.normal_x, ny = -wall.normal_y, nz = -wall.normal_z;
   const double lever = p.radius[q] - 0.5 * overlap;
@@ -94,57 +94,64 @@ void Simulation::gather_and_finish(bool finish_step) {
                         frictional};
   }
 
-  run_in_arena([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, p.size(), 512),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t q = range.begin(); q < range.end(); ++q) {
-            const double radius = p.radius[q];
-            double force[3] = {0.0, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
-            // As i: +force, torque r_i' (n × F_t); as j: −force, torque
-            // r_j' (n × F_t), the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
-            for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
-              const std::uint32_t entry = gather_entries[m];
-              const PairResult& r = results[entry >> 1];
-              const double sign = (entry & 1u) != 0u ? -1.0 : 1.0;
-              const double lever = radius - r.half_overlap;
-              force[0] += sign * r.force_x;
-              force[1] += sign * r.force_y;
-              force[2] += sign * r.force_z;
-              torque[0] += lever * r.torque_x;
-              torque[1] += lever * r.torque_y;
-              torque[2] += lever * r.torque_z;
-            }
-            if (q < free_count) {
-              for (std::size_t w = 0; w < wall_count; ++w) {
-                const WallView& wall = walls[w];
-                const double overlap =
-                    radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
-                              wall.normal_z * p.position_z[q] - wall.offset);
-                if (overlap > 0.0) {
-                  wall_contact(wall, p, q, overlap, history_time_step, finish_step, force, torque);
-                } else if (finish_step && wall.frictional) {
-                  // Apart: the wall's spring is forgotten.
-                  wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
-                }
-              }
-            }
-            p.force_x[q] = force[0];
-            p.force_y[q] = force[1];
-            p.force_z[q] = force[2];
-            p.torque_x[q] = torque[0];
-            p.torque_y[q] = torque[1];
-            p.torque_z[q] = torque[2];
-            if (finish_step && q < free_count) {
-              p.velocity_x[q] += half_step * force[0] * p.inverse_mass[q];
-              p.velocity_y[q] += half_step * force[1] * p.inverse_mass[q];
-              p.velocity_z[q] += half_step * force[2] * p.inverse_mass[q];
-              p.angular_velocity_x[q] += half_step * torque[0] * p.inverse_inertia[q];
-              p.angular_velocity_y[q] += half_step * torque[1] * p.inverse_inertia[q];
-              p.angular_velocity_z[q] += half_step * torque[2] * p.inverse_inertia[q];
-            }
+  for_each_slice([&](std::size_t slice) {
+    for (std::size_t q = particle_slices_[slice]; q < particle_slices_[slice + 1]; ++q) {
+      const double radius = p.radius[q];
+      // Scalar accumulators (registers); the walls below take arrays.
+      double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+      // As i: +force, torque r_i' (n × F_t); as j: −force, torque
+      // r_j' (n × F_t), the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
+      for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
+        const std::uint32_t entry = gather_entries[m];
+        const PairResult& r = results[entry >> 1];
+        // Arithmetic, not a branch: the role is unpredictable.
+        const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
+        const double lever = radius - r.half_overlap;
+        fx += sign * r.force_x;
+        fy += sign * r.force_y;
+        fz += sign * r.force_z;
+        tx += lever * r.torque_x;
+        ty += lever * r.torque_y;
+        tz += lever * r.torque_z;
+      }
+      double force[3] = {fx, fy, fz}, torque[3] = {tx, ty, tz};
+      if (q < free_count) {
+        for (std::size_t w = 0; w < wall_count; ++w) {
+          const WallView& wall = walls[w];
+          const double overlap =
+              radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
+                        wall.normal_z * p.position_z[q] - wall.offset);
+          if (overlap > 0.0) {
+            wall_contact(wall, p, q, overlap, history_time_step, finish_step, force, torque);
+          } else if (finish_step && wall.frictional) {
+            // Apart: the wall's spring is forgotten.
+            wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
           }
-        });
+        }
+      }
+      if (finish_step && q < free_count) {
+        // Second half-kick; reads before stores (the stores may alias).
+        const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
+        const double vx = p.velocity_x[q] + half_step * force[0] * inverse_mass;
+        const double vy = p.velocity_y[q] + half_step * force[1] * inverse_mass;
+        const double vz = p.velocity_z[q] + half_step * force[2] * inverse_mass;
+        const double wx = p.angular_velocity_x[q] + half_step * torque[0] * inverse_inertia;
+        const double wy = p.angular_velocity_y[q] + half_step * torque[1] * inverse_inertia;
+        const double wz = p.angular_velocity_z[q] + half_step * torque[2] * inverse_inertia;
+        p.velocity_x[q] = vx;
+        p.velocity_y[q] = vy;
+        p.velocity_z[q] = vz;
+        p.angular_velocity_x[q] = wx;
+        p.angular_velocity_y[q] = wy;
+        p.angular_velocity_z[q] = wz;
+      }
+      p.force_x[q] = force[0];
+      p.force_y[q] = force[1];
+      p.force_z[q] = force[2];
+      p.torque_x[q] = torque[0];
+      p.torque_y[q] = torque[1];
+      p.torque_z[q] = torque[2];
+    }
   });
   times_.gather += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -1,10 +1,8 @@
 // First half of velocity Verlet and the rigid groups' drift; checks whether the
 // neighbour list is still valid.
 
+#include <algorithm>
 #include <chrono>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include "gouge/simulation.hpp"
 #include "kinematics.hpp"
@@ -31,69 +29,68 @@ void Simulation::integrate_first_half() {
   }
 
   // Free grains: v += ½ dt F/m, ω += ½ dt τ/I, x += dt v. Rigid members
-  // take their group's velocity. Both loops return the largest squared
-  // displacement since the last build (max is exact, so the reduction is the
-  // same for any split of the work).
-  const auto largest_of = [](double a, double b) { return a > b ? a : b; };
-  double largest = 0.0;
-  // The pair pass's packed records are written here too, while the values are
-  // in registers (kernel/src/kinematics.hpp).
+  // take their group's velocity. Each slice also packs the pair pass's records
+  // (kernel/src/kinematics.hpp) while the values are in registers, and finds its
+  // largest squared displacement since the last build (max is exact, so the
+  // result does not depend on the slicing).
   if (kinematics_.size() != p.size()) kinematics_.resize(p.size());
   detail::Kinematics* records = kinematics_.data();
-  run_in_arena([&] {
-    const double free_largest = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, free_count_, 2048), 0.0,
-        [&](const tbb::blocked_range<std::size_t>& range, double running) {
-          for (std::size_t q = range.begin(); q < range.end(); ++q) {
-            const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
-            p.velocity_x[q] += half_step * p.force_x[q] * inverse_mass;
-            p.velocity_y[q] += half_step * p.force_y[q] * inverse_mass;
-            p.velocity_z[q] += half_step * p.force_z[q] * inverse_mass;
-            p.angular_velocity_x[q] += half_step * p.torque_x[q] * inverse_inertia;
-            p.angular_velocity_y[q] += half_step * p.torque_y[q] * inverse_inertia;
-            p.angular_velocity_z[q] += half_step * p.torque_z[q] * inverse_inertia;
-            p.position_x[q] += dt * p.velocity_x[q];
-            p.position_y[q] += dt * p.velocity_y[q];
-            p.position_z[q] += dt * p.velocity_z[q];
-            records[q] = detail::Kinematics{p.position_x[q],         p.position_y[q],
-                                            p.position_z[q],         p.radius[q],
-                                            p.velocity_x[q],         p.velocity_y[q],
-                                            p.velocity_z[q],         0.0,
-                                            p.angular_velocity_x[q], p.angular_velocity_y[q],
-                                            p.angular_velocity_z[q], 0.0};
-            const double dx = p.position_x[q] - built_x_[q], dy = p.position_y[q] - built_y_[q],
-                         dz = p.position_z[q] - built_z_[q];
-            running = largest_of(running, dx * dx + dy * dy + dz * dz);
-          }
-          return running;
-        },
-        largest_of);
-    largest = free_largest;
+  const std::size_t free_count = free_count_;
+  for_each_slice([&](std::size_t slice) {
+    const std::size_t begin = particle_slices_[slice], end = particle_slices_[slice + 1];
+    double largest = 0.0;
+    const auto moved = [&](std::size_t q, double x, double y, double z) {
+      const double dx = x - built_x_[q], dy = y - built_y_[q], dz = z - built_z_[q];
+      const double squared = dx * dx + dy * dy + dz * dz;
+      largest = squared > largest ? squared : largest;
+    };
+    for (std::size_t q = begin; q < std::min(end, free_count); ++q) {
+      // Everything is read into locals first: the stores below may alias
+      // any double array as far as the compiler knows.
+      const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
+      const double vx = p.velocity_x[q] + half_step * p.force_x[q] * inverse_mass;
+      const double vy = p.velocity_y[q] + half_step * p.force_y[q] * inverse_mass;
+      const double vz = p.velocity_z[q] + half_step * p.force_z[q] * inverse_mass;
+      const double wx = p.angular_velocity_x[q] + half_step * p.torque_x[q] * inverse_inertia;
+      const double wy = p.angular_velocity_y[q] + half_step * p.torque_y[q] * inverse_inertia;
+      const double wz = p.angular_velocity_z[q] + half_step * p.torque_z[q] * inverse_inertia;
+      const double x = p.position_x[q] + dt * vx;
+      const double y = p.position_y[q] + dt * vy;
+      const double z = p.position_z[q] + dt * vz;
+      const double radius = p.radius[q];
+      moved(q, x, y, z);
+      p.velocity_x[q] = vx;
+      p.velocity_y[q] = vy;
+      p.velocity_z[q] = vz;
+      p.angular_velocity_x[q] = wx;
+      p.angular_velocity_y[q] = wy;
+      p.angular_velocity_z[q] = wz;
+      p.position_x[q] = x;
+      p.position_y[q] = y;
+      p.position_z[q] = z;
+      records[q] = detail::Kinematics{x, y, z, radius, vx, vy, vz, 0.0, wx, wy, wz, 0.0};
+    }
+    for (std::size_t q = std::max(begin, free_count); q < end; ++q) {
+      const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;
+      const double x = p.position_x[q] + dt * v.x();
+      const double y = p.position_y[q] + dt * v.y();
+      const double z = p.position_z[q] + dt * v.z();
+      const double radius = p.radius[q];
+      moved(q, x, y, z);
+      p.velocity_x[q] = v.x();
+      p.velocity_y[q] = v.y();
+      p.velocity_z[q] = v.z();
+      p.position_x[q] = x;
+      p.position_y[q] = y;
+      p.position_z[q] = z;
+      records[q] =
+          detail::Kinematics{x, y, z, radius, v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, 0.0, 0.0};
+    }
+    slice_largest_[slice] = largest;
   });
-  for (std::size_t q = free_count_; q < p.size(); ++q) {
-    const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;
-    p.velocity_x[q] = v.x();
-    p.velocity_y[q] = v.y();
-    p.velocity_z[q] = v.z();
-    p.position_x[q] += dt * v.x();
-    p.position_y[q] += dt * v.y();
-    p.position_z[q] += dt * v.z();
-    records[q] = detail::Kinematics{p.position_x[q],
-                                    p.position_y[q],
-                                    p.position_z[q],
-                                    p.radius[q],
-                                    v.x(),
-                                    v.y(),
-                                    v.z(),
-                                    0.0,
-                                    0.0,
-                                    0.0,
-                                    0.0,
-                                    0.0};
-    const double dx = p.position_x[q] - built_x_[q], dy = p.position_y[q] - built_y_[q],
-                 dz = p.position_z[q] - built_z_[q];
-    largest = largest_of(largest, dx * dx + dy * dy + dz * dz);
-  }
+  double largest = 0.0;
+  for (double value : slice_largest_)
+    largest = value > largest ? value : largest;
   kinematics_current_ = true;
   const double half_skin = 0.5 * settings_.skin;
   if (largest > half_skin * half_skin) rebuild_due_ = true;

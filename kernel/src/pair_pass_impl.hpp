@@ -46,7 +46,8 @@ struct Lanes<double> {
 #if defined(GOUGE_PAIR_PASS_SIMD)
 // Any instruction set: the records' fields through the stack.
 template <class Real, class Arch>
-PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index, Arch) {
+[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
+                                                               const std::int64_t* index, Arch) {
   constexpr std::size_t width = Real::size;
   alignas(simd_alignment) double columns[10][width];
   for (std::size_t lane = 0; lane < width; ++lane) {
@@ -64,7 +65,8 @@ PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* 
 #if defined(__AVX2__)
 // Four rows of four doubles (one 32-byte quarter of a record per lane) to four
 // columns: the classic unpack + permute transpose.
-inline void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* columns) {
+[[gnu::always_inline]] inline void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3,
+                                              __m256d* columns) {
   const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
   const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
   columns[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
@@ -74,8 +76,8 @@ inline void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* 
 }
 
 // The twelve columns (x, y, z, r, vx, vy, vz, -, ωx, ωy, ωz, -) of four records.
-inline void load_four_records(const Kinematics* records, const std::int64_t* index,
-                              __m256d* columns) {
+[[gnu::always_inline]] inline void load_four_records(const Kinematics* records,
+                                                     const std::int64_t* index, __m256d* columns) {
   for (int quarter = 0; quarter < 3; ++quarter) {
     const auto row = [&](int lane) {
       return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
@@ -85,8 +87,9 @@ inline void load_four_records(const Kinematics* records, const std::int64_t* ind
 }
 
 template <class Real>
-PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index,
-                                 xsimd::avx2) {
+[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
+                                                               const std::int64_t* index,
+                                                               xsimd::avx2) {
   __m256d c[12];
   load_four_records(records, index, c);
   return {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[8], c[9], c[10]};
@@ -95,8 +98,9 @@ PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* 
 
 #if defined(__AVX512F__)
 template <class Real>
-PartnerLanes<Real> load_partners(const Kinematics* records, const std::int64_t* index,
-                                 xsimd::avx512f) {
+[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
+                                                               const std::int64_t* index,
+                                                               xsimd::avx512f) {
   __m256d low[12], high[12];
   load_four_records(records, index, low);
   load_four_records(records, index + 4, high);

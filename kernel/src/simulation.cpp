@@ -60,6 +60,7 @@ void Simulation::set_threads(int threads) {
                                 " is out of range; allowed: >= 0");
   threads_ = threads == 0 ? tbb::info::default_concurrency() : threads;
   arena_ = std::make_unique<ThreadArena>(threads_);
+  assign_slices();
 }
 
 void Simulation::set_force_kernel(ForceKernel kernel) {
@@ -183,6 +184,7 @@ void Simulation::rebuild() {
     detail::restore_history(history, pairs_, particles_);
     refresh_coefficients();
   });
+  assign_slices();
   built_x_ = particles_.position_x;
   built_y_ = particles_.position_y;
   built_z_ = particles_.position_z;
@@ -190,6 +192,43 @@ void Simulation::rebuild() {
   kinematics_current_ = false;  // particles were reordered
   ++times_.rebuilds;
   times_.neighbour += seconds_since(start);
+}
+
+void Simulation::assign_slices() {
+  // Equal work per slice: each particle costs about its gather entries (its
+  // pairs as i and as j) plus one for its integration.
+  const std::size_t n = particles_.size();
+  const std::size_t slices = static_cast<std::size_t>(threads_);
+  const bool built = pairs_.gather_begin.size() == n + 1;
+  const auto work_before = [&](std::size_t q) -> double {
+    return static_cast<double>(q) + (built ? static_cast<double>(pairs_.gather_begin[q]) : 0.0);
+  };
+  const double total = work_before(n);
+  slice_largest_.assign(slices, 0.0);
+  particle_slices_.assign(slices + 1, n);
+  particle_slices_[0] = 0;
+  std::size_t q = 0;
+  for (std::size_t t = 1; t < slices; ++t) {
+    const double target = total * static_cast<double>(t) / static_cast<double>(slices);
+    while (q < n && work_before(q) < target)
+      ++q;
+    particle_slices_[t] = q;
+  }
+  // A slice's pairs are those whose first particle it owns, rounded to whole
+  // SIMD batches (pairs are sorted by first particle).
+  pair_slices_.assign(slices + 1, pairs_.padded_count());
+  pair_slices_[0] = 0;
+  for (std::size_t t = 1; t < slices; ++t) {
+    std::size_t first_pair = 0;
+    if (built) {
+      const auto begin = pairs_.first.begin(),
+                 end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
+      first_pair = static_cast<std::size_t>(
+          std::lower_bound(begin, end, static_cast<std::int64_t>(particle_slices_[t])) - begin);
+    }
+    pair_slices_[t] = std::min(pairs_.padded_count(),
+                               (first_pair + pair_padding - 1) / pair_padding * pair_padding);
+  }
 }
 
 void Simulation::refresh_coefficients() {
@@ -250,14 +289,8 @@ void Simulation::pair_forces(bool advance_history) {
   const detail::PairPassArguments args{
       &pairs_, kinematics_.data(), advance_history ? settings_.time_step : 0.0, advance_history};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
-  const std::size_t padded = pairs_.padded_count();
-  constexpr std::size_t chunk = 64 * pair_padding;  // pairs per task
-  run_in_arena([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (padded + chunk - 1) / chunk),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        pass(args, range.begin() * chunk, std::min(padded, range.end() * chunk));
-                      });
-  });
+  for_each_slice(
+      [&](std::size_t slice) { pass(args, pair_slices_[slice], pair_slices_[slice + 1]); });
   kinematics_current_ = false;  // the gather changes velocities next
   times_.force += seconds_since(start);
 }

@@ -118,6 +118,10 @@ class Simulation {
   void update_groups_after_forces(bool finish_step);
   template <class Body>
   void run_in_arena(Body&& body);
+  // Runs body(slice) for every thread's slice, slice t always on arena slot t.
+  template <class Body>
+  void for_each_slice(Body&& body);
+  void assign_slices();
 
   SimulationSettings settings_;
   MaterialTable materials_;
@@ -141,6 +145,11 @@ class Simulation {
   std::int64_t step_count_ = 0;
 
   int threads_ = 0;
+  // Each thread owns one contiguous slice of particles in every phase, and the
+  // pairs whose first particle is in it, so data stays in that core's caches:
+  // particles [particle_slices_[t], particle_slices_[t+1]), pairs likewise.
+  std::vector<std::size_t> particle_slices_, pair_slices_;
+  std::vector<double> slice_largest_;  // per slice: largest squared displacement since the build
   ForceKernel kernel_ = ForceKernel::scalar;
   struct ThreadArena;  // the TBB arena, kept out of the public header
   std::unique_ptr<ThreadArena> arena_;
