@@ -26,19 +26,20 @@ target_compile_features(gouge_kernel PUBLIC cxx_std_20)
 target_link_libraries(gouge_kernel PUBLIC Eigen3::Eigen TBB::tbb PRIVATE $<BUILD_INTERFACE:xsimd>)
 gouge_warnings(gouge_kernel)
 # Value-preserving flags that let sqrt and comparisons vectorise (DESIGN §8):
-# no errno from sqrt, no trapping floating-point exceptions.
-target_compile_options(gouge_kernel PRIVATE -fno-math-errno -fno-trapping-math)
+# no errno from sqrt, no trapping floating-point exceptions. No FMA
+# contraction anywhere: then every SIMD kernel computes what the scalar
+# reference computes, lane for lane (measured: contraction gained nothing here).
+target_compile_options(gouge_kernel PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 
 # One translation unit per instruction set; the best one is chosen at start-up.
-# No FMA contraction anywhere: then every SIMD kernel computes what the scalar
-# reference computes, lane for lane (measured: contraction gained nothing here).
 if(NOT GOUGE_NATIVE)
   set_source_files_properties(src/pair_pass_sse4_2.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2")
-  set_source_files_properties(src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/pair_pass_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512cd;-mavx512bw;-mavx512vl;-mfma;-ffp-contract=off;-Wno-maybe-uninitialized;-Wno-uninitialized")
-  # (-Wno-maybe-uninitialized: GCC 12 warns inside its own avx512fintrin.h, GCC bug 105593.)
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512cd;-mavx512bw;-mavx512vl;-mfma")
 endif()
+# GCC 12 warns inside its own avx512fintrin.h (_mm512_undefined_pd; GCC bug 105593).
+set_property(SOURCE src/pair_pass_avx512.cpp APPEND PROPERTY COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
 
 install(TARGETS gouge_kernel EXPORT gougeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -33,6 +33,19 @@ std::size_t grain_count(const gouge::Simulation& simulation) {
   return grains;
 }
 
+// Steps shear8k once per benchmark iteration after a warm-up; phase times
+// cover the timed steps only. Returns the number of timed steps.
+std::int64_t time_steps(benchmark::State& state, gouge::Simulation& simulation) {
+  simulation.run(warm_up_steps);
+  simulation.reset_phase_times();
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    simulation.step();
+    ++steps;
+  }
+  return steps;
+}
+
 // One full step of shear8k: the figure everybody quotes. Args: threads, tiles in x.
 void shear8k_step(benchmark::State& state, ForceKernel kernel) {
   gouge::bench::Shear8kOptions options;
@@ -40,13 +53,7 @@ void shear8k_step(benchmark::State& state, ForceKernel kernel) {
   options.tiles_x = static_cast<int>(state.range(1));
   options.force_kernel = kernel;
   auto simulation = gouge::bench::make_shear8k(options);
-  simulation->run(warm_up_steps);
-  simulation->reset_phase_times();
-  std::int64_t steps = 0;
-  for (auto _ : state) {
-    simulation->step();
-    ++steps;
-  }
+  const std::int64_t steps = time_steps(state, *simulation);
   const double grain_steps =
       static_cast<double>(steps) * static_cast<double>(grain_count(*simulation));
   report_phases(state, *simulation, grain_steps);
@@ -61,13 +68,7 @@ void contact_kernel(benchmark::State& state, ForceKernel kernel) {
   options.threads = 1;
   options.force_kernel = kernel;
   auto simulation = gouge::bench::make_shear8k(options);
-  simulation->run(warm_up_steps);
-  simulation->reset_phase_times();
-  std::int64_t steps = 0;
-  for (auto _ : state) {
-    simulation->step();
-    ++steps;
-  }
+  const std::int64_t steps = time_steps(state, *simulation);
   const double seconds = simulation->phase_times().force;
   const double contacts = static_cast<double>(simulation->contact_count());
   const double pairs = static_cast<double>(simulation->pairs().count);
