@@ -12,6 +12,7 @@ add_executable(gouge-unit-tests
   unit/test_periodic_history.cpp
   unit/test_simd_scalar.cpp
   unit/test_threads.cpp
+  unit/test_state.cpp
 )
 # The shear8k reference run takes ~15 s; it is an integration test, left out of
 # the sanitizer run (which takes the label "unit").

@@ -213,6 +213,10 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
                         });
                       }
                     });
+  build_gather_lists(pairs, n);
+}
+
+void build_gather_lists(PairList& pairs, std::size_t n) {
   // Each particle's pairs for the gather, in one list: first those where it is
   // i (pair order), then those where it is j (pair order); entry = 2k + role.
   std::vector<std::uint32_t> entries_of(n, 0);

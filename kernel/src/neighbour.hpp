@@ -42,6 +42,9 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
 void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
                      double skin, PairList& pairs);
 
+// Fills gather_begin and gather_entries from first and second (n particles).
+void build_gather_lists(PairList& pairs, std::size_t n);
+
 // Contact history keyed by the particles' stable ids, so it survives reordering,
 // rebuilds, insertion and removal of particles.
 struct SavedHistory {

@@ -8,3 +8,4 @@
 #include "gouge/particles.hpp"
 #include "gouge/simd.hpp"
 #include "gouge/simulation.hpp"
+#include "gouge/state.hpp"

@@ -21,6 +21,7 @@
 #include "gouge/pairs.hpp"
 #include "gouge/particles.hpp"
 #include "gouge/simd.hpp"
+#include "gouge/state.hpp"
 
 namespace gouge {
 
@@ -69,6 +70,12 @@ class Simulation {
   // Marks the particle arrays as changed from outside (positions edited, …):
   // forces are recomputed and neighbours rebuilt before the next step.
   void invalidate();
+
+  // The complete state, for checkpoints (gouge/state.hpp). restore_state()
+  // takes a state saved by a Simulation built with the same settings and
+  // materials; the continuation is then bitwise identical.
+  KernelState save_state() const;
+  void restore_state(const KernelState& state);
 
   // State.
   ParticleStore& particles() { return particles_; }

@@ -1,0 +1,33 @@
+#pragma once
+// The complete dynamic state of a Simulation: what a checkpoint stores so that
+// a resumed run continues bitwise identically to an uninterrupted one.
+// Everything else the kernel holds (law coefficients, gather lists, packed
+// records, thread slices) is derived from this deterministically.
+
+#include <cstdint>
+#include <vector>
+
+#include "gouge/aligned.hpp"
+#include "gouge/boundaries.hpp"
+#include "gouge/particles.hpp"
+
+namespace gouge {
+
+struct KernelState {
+  ParticleStore particles;  // in the kernel's current order, extra fields included
+  // The neighbour list as built, with its contact history: pair order decides
+  // the order of every force sum, so it is part of the state.
+  AlignedVector<std::int64_t> pair_first, pair_second;  // particle indices, i < j
+  AlignedVector<double> pair_shift_x;                   // m, periodic image
+  AlignedVector<double> spring_x, spring_y, spring_z;   // m, tangential springs ξ
+  AlignedVector<double> built_x, built_y, built_z;      // m, positions at the last build
+  std::vector<PlanarWall> walls;
+  std::vector<RigidGroup> groups;
+  double time = 0.0;        // s
+  std::int64_t step = 0;    // steps taken
+  double time_step = 0.0;   // s
+  bool rebuild_due = true;  // the next step rebuilds the neighbour list first
+  bool forces_due = true;   // the next step recomputes forces first
+};
+
+}  // namespace gouge

@@ -1,0 +1,48 @@
+// Checkpoint/resume at the kernel level (DESIGN §3): a Simulation restored
+// from a saved KernelState continues bitwise identically to the one that
+// never stopped, through neighbour rebuilds, frictional walls (wall springs),
+// a force-driven plate and contact history.
+
+#include <gtest/gtest.h>
+
+#include "sheared_packing.hpp"
+
+namespace gouge::test {
+namespace {
+
+TEST(State, RestoredRunContinuesBitwise) {
+  auto original = sheared_packing(2, 0.3);
+  original->run(300);
+  const KernelState saved = original->save_state();
+  original->run(700);
+
+  auto resumed = sheared_packing(1, 0.3);  // another thread count on purpose
+  resumed->restore_state(saved);
+  EXPECT_EQ(resumed->step_count(), 300);
+  resumed->run(700);
+  EXPECT_GT(resumed->phase_times().rebuilds, 3);  // the continuation rebuilt its list
+  EXPECT_EQ(resumed->step_count(), original->step_count());
+  EXPECT_EQ(resumed->time(), original->time());
+  expect_bitwise_equal(*original, *resumed);
+
+  // The wall springs were in play and came back too.
+  const auto fields = resumed->wall_spring_fields(0);
+  double largest = 0.0;
+  for (double value : resumed->particles().field(fields[0]))
+    largest = std::max(largest, std::abs(value));
+  for (double value : resumed->particles().field(fields[1]))
+    largest = std::max(largest, std::abs(value));
+  EXPECT_GT(largest, 0.0);
+}
+
+TEST(State, RejectsAStateOfAnotherSetUp) {
+  auto original = sheared_packing(1);
+  original->run(10);
+  KernelState saved = original->save_state();
+  saved.pair_second.pop_back();
+  auto other = sheared_packing(1);
+  EXPECT_THROW(other->restore_state(saved), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gouge::test
