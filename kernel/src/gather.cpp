@@ -20,20 +20,34 @@ struct WallView {
   double* spring_x;                             // ξ of each particle against this wall, m
   double* spring_y;
   double* spring_z;
+  double* last_force_x;  // with energy tracked: the wall's last force on each particle, N
+  double* last_force_y;
+  double* last_force_z;
   const ContactCoefficients<double>* coefficients;  // per free particle
   bool frictional;                                  // whether any spring can be non-zero
 };
 
-// The wall as body j: a flat, infinitely massive plane moving with its velocity,
-// for a particle that overlaps it by δ > 0. Adds the force and torque.
+// Per-particle energy accumulators shared by all walls (J), when tracked.
+struct WallEnergy {
+  double* normal;        // dissipated by normal damping
+  double* tangential;    // by tangential damping
+  double* contact_work;  // taken from the motion by the wall's contact force
+  double* work;          // done on the particle by moving walls
+  bool tracked;
+  double time_step;  // s
+};
+
+// The wall as body j: a flat, infinitely massive plane moving with its velocity.
+// Called for a particle that overlaps the wall (δ > 0), or, with energy
+// tracked, that has just left it. Adds the force and torque.
 // Not inlined: it is rare, and inlined it crowds the gather loop's registers
 // (measured: the accumulators spilled to the stack, gather 30 → 39 ns per grain-step).
 [[gnu::noinline]] void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q,
                                     double overlap, double history_time_step, bool store_history,
-                                    double force[3], double torque[3]) {
+                                    const WallEnergy& energy, double force[3], double torque[3]) {
   // n from the particle to the wall is −(wall normal); lever to the overlap centre r − δ/2.
   const double nx = -wall.normal_x, ny = -wall.normal_y, nz = -wall.normal_z;
-  const double lever = p.radius[q] - 0.5 * overlap;
+  const double lever = p.radius[q] - 0.5 * (overlap > 0.0 ? overlap : 0.0);
   const double sx = lever * p.angular_velocity_x[q], sy = lever * p.angular_velocity_y[q],
                sz = lever * p.angular_velocity_z[q];
   // u = v − v_wall + (r' ω) × n
@@ -46,11 +60,33 @@ struct WallView {
                                 p.velocity_z[q] - wall.velocity_z + sx * ny - sy * nx};
   TangentialSpring<double> spring{wall.spring_x[q], wall.spring_y[q], wall.spring_z[q]};
   const ContactOutput<double> out =
-      hertz_mindlin(in, wall.coefficients[q], spring, history_time_step, true);
+      hertz_mindlin(in, wall.coefficients[q], spring, history_time_step, overlap > 0.0);
   if (store_history) {
     wall.spring_x[q] = spring.x;
     wall.spring_y[q] = spring.y;
     wall.spring_z[q] = spring.z;
+  }
+  if (energy.tracked) {
+    if (store_history) {
+      const double dt = energy.time_step;
+      energy.normal[q] += out.normal_damping_power * dt;
+      energy.tangential[q] += out.tangential_damping_power * dt;
+      // −½ (F_last + F) · u dt, as for pairs (pair_pass_impl.hpp).
+      energy.contact_work[q] -= 0.5 *
+                                ((wall.last_force_x[q] + out.force_x) * in.velocity_x +
+                                 (wall.last_force_y[q] + out.force_y) * in.velocity_y +
+                                 (wall.last_force_z[q] + out.force_z) * in.velocity_z) *
+                                dt;
+      // A moving wall does F·v_wall on the particle.
+      energy.work[q] += 0.5 *
+                        ((wall.last_force_x[q] + out.force_x) * wall.velocity_x +
+                         (wall.last_force_y[q] + out.force_y) * wall.velocity_y +
+                         (wall.last_force_z[q] + out.force_z) * wall.velocity_z) *
+                        dt;
+    }
+    wall.last_force_x[q] = out.force_x;
+    wall.last_force_y[q] = out.force_y;
+    wall.last_force_z[q] = out.force_z;
   }
   force[0] += out.force_x;
   force[1] += out.force_y;
@@ -72,11 +108,18 @@ void Simulation::gather_and_finish(bool finish_step) {
   const PairResult* results = pairs_.results.data();
   const std::size_t free_count = free_count_;
 
+  const WallEnergy wall_energy{p.field(wall_energy_fields_[0]).data(),
+                               p.field(wall_energy_fields_[1]).data(),
+                               p.field(wall_energy_fields_[2]).data(),
+                               p.field(wall_energy_fields_[3]).data(),
+                               settings_.track_energy,
+                               settings_.time_step};
   std::array<WallView, max_walls> walls{};
   const std::size_t wall_count = walls_.size();
   for (std::size_t w = 0; w < wall_count; ++w) {
     const PlanarWall& wall = walls_[w];
     const auto& fields = wall_springs_[w];
+    const auto& last = wall_last_forces_[w];
     bool frictional = false;
     for (const auto& c : wall_coefficients_[w])
       frictional = frictional || c.friction > 0.0;
@@ -90,12 +133,16 @@ void Simulation::gather_and_finish(bool finish_step) {
                         p.field(fields[0]).data(),
                         p.field(fields[1]).data(),
                         p.field(fields[2]).data(),
+                        p.field(last[0]).data(),
+                        p.field(last[1]).data(),
+                        p.field(last[2]).data(),
                         wall_coefficients_[w].data(),
                         frictional};
   }
 
   for_each_slice([&](std::size_t slice) {
-    for (std::size_t q = particle_slices_[slice]; q < particle_slices_[slice + 1]; ++q) {
+    const std::size_t begin = particle_slices_[slice], end = particle_slices_[slice + 1];
+    for (std::size_t q = begin; q < end; ++q) {
       const double radius = p.radius[q];
       // Scalar accumulators (registers); the walls below take arrays.
       double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
@@ -121,8 +168,12 @@ void Simulation::gather_and_finish(bool finish_step) {
           const double overlap =
               radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
                         wall.normal_z * p.position_z[q] - wall.offset);
-          if (overlap > 0.0) {
-            wall_contact(wall, p, q, overlap, history_time_step, finish_step, force, torque);
+          const bool just_left =
+              wall_energy.tracked && (wall.last_force_x[q] != 0.0 || wall.last_force_y[q] != 0.0 ||
+                                      wall.last_force_z[q] != 0.0);
+          if (overlap > 0.0 || just_left) {
+            wall_contact(wall, p, q, overlap, history_time_step, finish_step, wall_energy, force,
+                         torque);
           } else if (finish_step && wall.frictional) {
             // Apart: the wall's spring is forgotten.
             wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;

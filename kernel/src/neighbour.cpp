@@ -239,13 +239,20 @@ void build_gather_lists(PairList& pairs, std::size_t n) {
 SavedHistory save_history(const PairList& pairs, const ParticleStore& particles) {
   SavedHistory history;
   for (std::size_t k = 0; k < pairs.count; ++k) {
-    if (pairs.spring_x[k] == 0.0 && pairs.spring_y[k] == 0.0 && pairs.spring_z[k] == 0.0) continue;
+    if (pairs.spring_x[k] == 0.0 && pairs.spring_y[k] == 0.0 && pairs.spring_z[k] == 0.0 &&
+        pairs.dissipated_normal[k] == 0.0 && pairs.dissipated_tangential[k] == 0.0 &&
+        pairs.contact_work[k] == 0.0 && pairs.last_force_x[k] == 0.0 &&
+        pairs.last_force_y[k] == 0.0 && pairs.last_force_z[k] == 0.0)
+      continue;
     const std::int64_t a = particles.id[static_cast<std::size_t>(pairs.first[k])];
     const std::int64_t b = particles.id[static_cast<std::size_t>(pairs.second[k])];
-    // ξ is i's displacement against j: seen from the other side it changes sign.
+    // ξ and the force are i's, against j: seen from the other side they change sign.
     const double sign = a < b ? 1.0 : -1.0;
     history.entries.push_back({std::min(a, b), std::max(a, b), sign * pairs.spring_x[k],
-                               sign * pairs.spring_y[k], sign * pairs.spring_z[k]});
+                               sign * pairs.spring_y[k], sign * pairs.spring_z[k],
+                               pairs.dissipated_normal[k], pairs.dissipated_tangential[k],
+                               pairs.contact_work[k], sign * pairs.last_force_x[k],
+                               sign * pairs.last_force_y[k], sign * pairs.last_force_z[k]});
   }
   std::sort(history.entries.begin(), history.entries.end(), [](const auto& l, const auto& r) {
     return l.low_id != r.low_id ? l.low_id < r.low_id : l.high_id < r.high_id;
@@ -253,8 +260,13 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
   return history;
 }
 
-void restore_history(const SavedHistory& history, PairList& pairs, const ParticleStore& particles) {
-  if (history.entries.empty()) return;
+Dissipation restore_history(const SavedHistory& history, PairList& pairs,
+                            const ParticleStore& particles) {
+  Dissipation retired;
+  if (history.entries.empty()) return retired;
+  // Each entry matches at most one new pair (keys are unique), so the flags
+  // are written without races.
+  std::vector<std::uint8_t> matched(history.entries.size(), 0);
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, pairs.count, 1024),
       [&](const tbb::blocked_range<std::size_t>& range) {
@@ -269,12 +281,26 @@ void restore_history(const SavedHistory& history, PairList& pairs, const Particl
               });
           if (found == history.entries.end() || found->low_id != low || found->high_id != high)
             continue;
+          matched[static_cast<std::size_t>(found - history.entries.begin())] = 1;
           const double sign = a < b ? 1.0 : -1.0;
           pairs.spring_x[k] = sign * found->x;
           pairs.spring_y[k] = sign * found->y;
           pairs.spring_z[k] = sign * found->z;
+          pairs.dissipated_normal[k] = found->normal;
+          pairs.dissipated_tangential[k] = found->tangential;
+          pairs.contact_work[k] = found->work;
+          pairs.last_force_x[k] = sign * found->force_x;
+          pairs.last_force_y[k] = sign * found->force_y;
+          pairs.last_force_z[k] = sign * found->force_z;
         }
       });
+  for (std::size_t e = 0; e < history.entries.size(); ++e) {
+    if (matched[e] != 0) continue;
+    retired.normal += history.entries[e].normal;
+    retired.tangential += history.entries[e].tangential;
+    retired.work += history.entries[e].work;
+  }
+  return retired;
 }
 
 }  // namespace gouge::detail

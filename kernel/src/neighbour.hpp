@@ -49,12 +49,20 @@ void build_gather_lists(PairList& pairs, std::size_t n);
 // rebuilds, insertion and removal of particles.
 struct SavedHistory {
   struct Entry {
-    std::int64_t low_id, high_id;  // ids of the pair, low_id < high_id
-    double x, y, z;                // ξ of the low-id particle against the high-id one
+    std::int64_t low_id, high_id;      // ids of the pair, low_id < high_id
+    double x, y, z;                    // ξ of the low-id particle against the high-id one
+    double normal, tangential, work;   // J, the pair's energy budget so far
+    double force_x, force_y, force_z;  // N, last force on the low-id particle (energy tracking)
   };
   std::vector<Entry> entries;  // sorted by (low_id, high_id)
 };
+struct Dissipation {
+  double normal = 0.0, tangential = 0.0, work = 0.0;  // J (see PairList)
+};
 SavedHistory save_history(const PairList& pairs, const ParticleStore& particles);
-void restore_history(const SavedHistory& history, PairList& pairs, const ParticleStore& particles);
+// Gives the new pairs their history; returns what the pairs that are gone had
+// dissipated (summed in key order, so the same for any thread count).
+Dissipation restore_history(const SavedHistory& history, PairList& pairs,
+                            const ParticleStore& particles);
 
 }  // namespace gouge::detail

@@ -44,18 +44,22 @@ double pair_overlap(const PairList& pairs, const ParticleStore& p, std::size_t k
 }
 }  // namespace
 
-double Simulation::elastic_energy() const {
+ContactEnergy<double> Simulation::stored_energy() const {
   const ParticleStore& p = particles_;
-  double energy = 0.0;
+  ContactEnergy<double> total{0.0, 0.0};
+  const auto add = [&](const ContactEnergy<double>& energy) {
+    total.normal += energy.normal;
+    total.tangential += energy.tangential;
+  };
   for (std::size_t k = 0; k < pairs_.count; ++k) {
     const double overlap = pair_overlap(pairs_, p, k);
     if (overlap <= 0.0) continue;
     const ContactCoefficients<double> c{pairs_.stiffness[k], pairs_.damping[k],
                                         pairs_.tangential_stiffness_ratio[k],
                                         pairs_.tangential_damping_ratio[k], pairs_.friction[k]};
-    energy += contact_elastic_energy(
+    add(contact_elastic_energy(
         c, overlap,
-        TangentialSpring<double>{pairs_.spring_x[k], pairs_.spring_y[k], pairs_.spring_z[k]});
+        TangentialSpring<double>{pairs_.spring_x[k], pairs_.spring_y[k], pairs_.spring_z[k]}));
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const PlanarWall& wall = walls_[w];
@@ -64,13 +68,18 @@ double Simulation::elastic_energy() const {
       const double overlap = p.radius[q] - (wall.normal.dot(position) - wall.offset);
       if (overlap <= 0.0) continue;
       const auto& fields = wall_springs_[w];
-      energy += contact_elastic_energy(
+      add(contact_elastic_energy(
           wall_coefficients_[w][q], overlap,
           TangentialSpring<double>{p.field(fields[0])[q], p.field(fields[1])[q],
-                                   p.field(fields[2])[q]});
+                                   p.field(fields[2])[q]}));
     }
   }
-  return energy;
+  return total;
+}
+
+double Simulation::elastic_energy() const {
+  const ContactEnergy<double> stored = stored_energy();
+  return stored.normal + stored.tangential;
 }
 
 std::int64_t Simulation::contact_count() const {
@@ -78,6 +87,39 @@ std::int64_t Simulation::contact_count() const {
   for (std::size_t k = 0; k < pairs_.count; ++k)
     contacts += pair_overlap(pairs_, particles_, k) > 0.0 ? 1 : 0;
   return contacts;
+}
+
+EnergyBudget Simulation::energy_budget() const {
+  EnergyBudget budget;
+  const ContactEnergy<double> stored = stored_energy();
+  budget.kinetic = kinetic_energy();
+  budget.elastic = stored.normal + stored.tangential;
+  if (!settings_.track_energy) return budget;
+  // The contacts took `work` from the motion in all; what they do not hold
+  // now (beyond what they held at the start) they dissipated. Damping is
+  // counted directly; friction is the rest, so the budget closes by
+  // construction and its only error is velocity Verlet's own.
+  double work = retired_dissipation_.work;
+  budget.normal_damping = retired_dissipation_.normal;
+  budget.tangential_damping = retired_dissipation_.tangential;
+  for (std::size_t k = 0; k < pairs_.count; ++k) {
+    budget.normal_damping += pairs_.dissipated_normal[k];
+    budget.tangential_damping += pairs_.dissipated_tangential[k];
+    work += pairs_.contact_work[k];
+  }
+  const ParticleStore& p = particles_;
+  budget.boundary_work = retired_wall_work_;
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    budget.normal_damping += p.field(wall_energy_fields_[0])[q];
+    budget.tangential_damping += p.field(wall_energy_fields_[1])[q];
+    work += p.field(wall_energy_fields_[2])[q];
+    budget.boundary_work += p.field(wall_energy_fields_[3])[q];
+  }
+  for (const RigidGroup& group : groups_)
+    budget.boundary_work += group.work;
+  const double stored_since_start = budget.elastic - initial_elastic_energy_;
+  budget.friction = work - stored_since_start - budget.normal_damping - budget.tangential_damping;
+  return budget;
 }
 
 }  // namespace gouge

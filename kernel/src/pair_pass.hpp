@@ -18,6 +18,8 @@ struct PairPassArguments {
   const Kinematics* kinematics;  // one record per particle, packed this step
   double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
   bool store_history;            // false: springs are read, not written
+  bool track_energy;             // with store_history: accumulate each pair's dissipation
+  double time_step;              // s, to turn dissipated power into energy
 };
 
 // Processes pairs [begin, end); both are multiples of pair_padding.

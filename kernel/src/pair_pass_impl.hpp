@@ -153,6 +153,11 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   using lane::sqrt;
   PairList& pairs = *args.pairs;
   const Real history_time_step(args.history_time_step);
+  const Real time_step(args.time_step);
+  // With energy tracked, every pass records each pair's force (the trapezoid's
+  // next end); a pass that advances history also accumulates the budget.
+  const bool track_energy = args.track_energy;
+  const bool accumulate_energy = args.store_history && args.track_energy;
   const Real zero(0.0);
 
   for (std::size_t k = begin; k < end; k += L::width) {
@@ -166,7 +171,9 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     const Real radius_sum = L::load(&pairs.radius_sum[k]);
     const auto touching = distance_squared < radius_sum * radius_sum;
 
-    if (L::none(touching)) {  // the common case for a batch of pairs within the skin only
+    // Pairs within the skin only need nothing more, unless the energy budget
+    // must see the force of a contact that has just ended.
+    if (!track_energy && L::none(touching)) {
       for (std::size_t lane = 0; lane < L::width; ++lane)
         pairs.results[k + lane] = PairResult{};
       if (args.store_history) {
@@ -212,6 +219,25 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
       L::store(&pairs.spring_x[k], spring.x);
       L::store(&pairs.spring_y[k], spring.y);
       L::store(&pairs.spring_z[k], spring.z);
+    }
+    if (accumulate_energy) {
+      L::store(&pairs.dissipated_normal[k],
+               L::load(&pairs.dissipated_normal[k]) + out.normal_damping_power * time_step);
+      L::store(&pairs.dissipated_tangential[k],
+               L::load(&pairs.dissipated_tangential[k]) + out.tangential_damping_power * time_step);
+      // −½ (F_last + F) · u dt: the energy the contact takes from the motion this step.
+      const Real last_x = L::load(&pairs.last_force_x[k]), last_y = L::load(&pairs.last_force_y[k]),
+                 last_z = L::load(&pairs.last_force_z[k]);
+      const Real power = (last_x + out.force_x) * in.velocity_x +
+                         (last_y + out.force_y) * in.velocity_y +
+                         (last_z + out.force_z) * in.velocity_z;
+      L::store(&pairs.contact_work[k],
+               L::load(&pairs.contact_work[k]) - Real(0.5) * power * time_step);
+    }
+    if (track_energy) {
+      L::store(&pairs.last_force_x[k], out.force_x);
+      L::store(&pairs.last_force_y[k], out.force_y);
+      L::store(&pairs.last_force_z[k], out.force_z);
     }
     L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
                      out.torque_y, out.torque_z, half_overlap);

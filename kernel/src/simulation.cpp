@@ -48,6 +48,10 @@ Simulation::Simulation(const SimulationSettings& settings, MaterialTable materia
   for (int a = 0; a < count; ++a)
     for (int b = 0; b < count; ++b)
       pair_constants_.push_back(materials_.pair(a, b));
+  wall_energy_fields_ = {particles_.add_field("wall_dissipated_normal"),
+                         particles_.add_field("wall_dissipated_tangential"),
+                         particles_.add_field("wall_contact_work"),
+                         particles_.add_field("wall_work")};
   set_threads(settings_.threads);
   set_force_kernel(settings_.force_kernel);
 }
@@ -113,12 +117,24 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
     const std::int64_t i = renumbered[static_cast<std::size_t>(pairs_.first[k])];
     const std::int64_t j = renumbered[static_cast<std::size_t>(pairs_.second[k])];
     if (i < 0 || j < 0) {
+      // The pair goes with its particle; what it dissipated stays in the budget.
+      retired_dissipation_.normal += pairs_.dissipated_normal[k];
+      retired_dissipation_.tangential += pairs_.dissipated_tangential[k];
+      retired_dissipation_.work += pairs_.contact_work[k];
+      pairs_.dissipated_normal[k] = pairs_.dissipated_tangential[k] = pairs_.contact_work[k] = 0.0;
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
       pairs_.first[k] = pairs_.second[k] = 0;
     } else {
       pairs_.first[k] = i;
       pairs_.second[k] = j;
     }
+  }
+  for (std::size_t q = 0; q < remove.size(); ++q) {
+    if (!remove[q]) continue;
+    retired_dissipation_.normal += particles_.field(wall_energy_fields_[0])[q];
+    retired_dissipation_.tangential += particles_.field(wall_energy_fields_[1])[q];
+    retired_dissipation_.work += particles_.field(wall_energy_fields_[2])[q];
+    retired_wall_work_ += particles_.field(wall_energy_fields_[3])[q];
   }
   particles_.remove_if(remove);
   invalidate();
@@ -140,6 +156,9 @@ int Simulation::add_wall(const PlanarWall& wall) {
   const std::string prefix = "wall_spring_" + std::to_string(walls_.size() - 1) + "_";
   wall_springs_.push_back({particles_.add_field(prefix + "x"), particles_.add_field(prefix + "y"),
                            particles_.add_field(prefix + "z")});
+  const std::string force = "wall_force_" + std::to_string(walls_.size() - 1) + "_";
+  wall_last_forces_.push_back({particles_.add_field(force + "x"), particles_.add_field(force + "y"),
+                               particles_.add_field(force + "z")});
   invalidate();
   return static_cast<int>(walls_.size()) - 1;
 }
@@ -181,7 +200,10 @@ void Simulation::rebuild() {
     free_count_ = static_cast<std::size_t>(std::count_if(
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
-    detail::restore_history(history, pairs_, particles_);
+    const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
+    retired_dissipation_.normal += retired.normal;
+    retired_dissipation_.tangential += retired.tangential;
+    retired_dissipation_.work += retired.work;
     refresh_coefficients();
   });
   assign_slices();
@@ -281,13 +303,19 @@ void Simulation::compute_forces() {
   gather_and_finish(false);
   update_groups_after_forces(false);
   forces_due_ = false;
+  if (settings_.track_energy && !budget_started_) {
+    // The budget counts from here: what the contacts hold now is the start.
+    initial_elastic_energy_ = elastic_energy();
+    budget_started_ = true;
+  }
 }
 
 void Simulation::pair_forces(bool advance_history) {
   const auto start = std::chrono::steady_clock::now();
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
   const detail::PairPassArguments args{
-      &pairs_, kinematics_.data(), advance_history ? settings_.time_step : 0.0, advance_history};
+      &pairs_,         kinematics_.data(),     advance_history ? settings_.time_step : 0.0,
+      advance_history, settings_.track_energy, settings_.time_step};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   for_each_slice(
       [&](std::size_t slice) { pass(args, pair_slices_[slice], pair_slices_[slice + 1]); });
@@ -314,21 +342,30 @@ void Simulation::pack_kinematics() {
 }
 
 void Simulation::update_groups_after_forces(bool finish_step) {
-  for (auto& group : groups_)
-    group.contact_force.setZero();
+  std::vector<Eigen::Vector3d>& previous = previous_group_forces_;
+  previous.resize(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    previous[g] = groups_[g].contact_force;
+    groups_[g].contact_force.setZero();
+  }
   for (std::size_t p = free_count_; p < particles_.size(); ++p) {
     RigidGroup& group = groups_[static_cast<std::size_t>(particles_.group[p])];
     group.contact_force +=
         Eigen::Vector3d(particles_.force_x[p], particles_.force_y[p], particles_.force_z[p]);
   }
   if (!finish_step) return;
-  const double half_step = 0.5 * settings_.time_step;
-  for (auto& group : groups_) {
+  const double dt = settings_.time_step;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    RigidGroup& group = groups_[g];
+    // Work on the grains over the step: the grains push the group with
+    // contact_force, so the group does −F·v; the trapezoid in F and the drift
+    // velocity v(t + dt/2) match velocity Verlet's own energy increments.
+    group.work -= 0.5 * (previous[g] + group.contact_force).dot(group.velocity) * dt;
     if (group.motion != RigidGroup::Motion::force_driven) continue;
     const Eigen::Vector3d acceleration = (group.contact_force + group.external_force) / group.mass;
     for (int axis = 0; axis < 3; ++axis)
       if (group.free_axes[static_cast<std::size_t>(axis)])
-        group.velocity[axis] += half_step * acceleration[axis];
+        group.velocity[axis] += 0.5 * dt * acceleration[axis];
   }
 }
 

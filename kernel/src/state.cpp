@@ -22,6 +22,18 @@ KernelState Simulation::save_state() const {
   state.spring_x = real(pairs_.spring_x);
   state.spring_y = real(pairs_.spring_y);
   state.spring_z = real(pairs_.spring_z);
+  state.dissipated_normal = real(pairs_.dissipated_normal);
+  state.dissipated_tangential = real(pairs_.dissipated_tangential);
+  state.contact_work = real(pairs_.contact_work);
+  state.retired_normal = retired_dissipation_.normal;
+  state.retired_tangential = retired_dissipation_.tangential;
+  state.retired_work = retired_dissipation_.work;
+  state.initial_elastic_energy = initial_elastic_energy_;
+  state.budget_started = budget_started_;
+  state.last_force_x = real(pairs_.last_force_x);
+  state.last_force_y = real(pairs_.last_force_y);
+  state.last_force_z = real(pairs_.last_force_z);
+  state.retired_wall_work = retired_wall_work_;
   state.built_x = built_x_;
   state.built_y = built_y_;
   state.built_z = built_z_;
@@ -43,7 +55,9 @@ void Simulation::restore_state(const KernelState& state) {
       throw std::invalid_argument("kernel state: pair arrays differ in length");
   }
   for (const auto* array :
-       {&state.pair_shift_x, &state.spring_x, &state.spring_y, &state.spring_z}) {
+       {&state.pair_shift_x, &state.spring_x, &state.spring_y, &state.spring_z,
+        &state.dissipated_normal, &state.dissipated_tangential, &state.contact_work,
+        &state.last_force_x, &state.last_force_y, &state.last_force_z}) {
     if (array->size() != count)
       throw std::invalid_argument("kernel state: pair arrays differ in length");
   }
@@ -78,21 +92,44 @@ void Simulation::restore_state(const KernelState& state) {
     }
   }
 
-  particles_ = state.particles;
-  walls_ = state.walls;
-  groups_ = state.groups;
-  wall_springs_.clear();
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
+  // The named per-particle fields the kernel itself keeps (wall energy, wall springs).
+  const ParticleStore& incoming = state.particles;
+  const std::array<int, 4> energy_fields{incoming.field_index("wall_dissipated_normal"),
+                                         incoming.field_index("wall_dissipated_tangential"),
+                                         incoming.field_index("wall_contact_work"),
+                                         incoming.field_index("wall_work")};
+  for (int field : energy_fields) {
+    if (field < 0)
+      throw std::invalid_argument("kernel state: the particles carry no wall energy fields");
+  }
+  std::vector<std::array<int, 3>> spring_fields, force_fields;
+  for (std::size_t w = 0; w < state.walls.size(); ++w) {
     const std::string prefix = "wall_spring_" + std::to_string(w) + "_";
-    std::array<int, 3> fields{particles_.field_index(prefix + "x"),
-                              particles_.field_index(prefix + "y"),
-                              particles_.field_index(prefix + "z")};
+    const std::array<int, 3> fields{incoming.field_index(prefix + "x"),
+                                    incoming.field_index(prefix + "y"),
+                                    incoming.field_index(prefix + "z")};
     if (fields[0] < 0 || fields[1] < 0 || fields[2] < 0) {
       throw std::invalid_argument("kernel state: the particles carry no spring fields for wall " +
                                   std::to_string(w));
     }
-    wall_springs_.push_back(fields);
+    spring_fields.push_back(fields);
+    const std::string force = "wall_force_" + std::to_string(w) + "_";
+    const std::array<int, 3> last{incoming.field_index(force + "x"),
+                                  incoming.field_index(force + "y"),
+                                  incoming.field_index(force + "z")};
+    if (last[0] < 0 || last[1] < 0 || last[2] < 0) {
+      throw std::invalid_argument("kernel state: the particles carry no force fields for wall " +
+                                  std::to_string(w));
+    }
+    force_fields.push_back(last);
   }
+
+  particles_ = state.particles;
+  walls_ = state.walls;
+  groups_ = state.groups;
+  wall_energy_fields_ = energy_fields;
+  wall_springs_ = spring_fields;
+  wall_last_forces_ = force_fields;
   free_count_ = static_cast<std::size_t>(std::count_if(
       particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
 
@@ -103,6 +140,18 @@ void Simulation::restore_state(const KernelState& state) {
   std::copy(state.spring_x.begin(), state.spring_x.end(), pairs_.spring_x.begin());
   std::copy(state.spring_y.begin(), state.spring_y.end(), pairs_.spring_y.begin());
   std::copy(state.spring_z.begin(), state.spring_z.end(), pairs_.spring_z.begin());
+  std::copy(state.dissipated_normal.begin(), state.dissipated_normal.end(),
+            pairs_.dissipated_normal.begin());
+  std::copy(state.dissipated_tangential.begin(), state.dissipated_tangential.end(),
+            pairs_.dissipated_tangential.begin());
+  std::copy(state.contact_work.begin(), state.contact_work.end(), pairs_.contact_work.begin());
+  std::copy(state.last_force_x.begin(), state.last_force_x.end(), pairs_.last_force_x.begin());
+  std::copy(state.last_force_y.begin(), state.last_force_y.end(), pairs_.last_force_y.begin());
+  std::copy(state.last_force_z.begin(), state.last_force_z.end(), pairs_.last_force_z.begin());
+  retired_dissipation_ = {state.retired_normal, state.retired_tangential, state.retired_work};
+  initial_elastic_energy_ = state.initial_elastic_energy;
+  budget_started_ = state.budget_started;
+  retired_wall_work_ = state.retired_wall_work;
   detail::build_gather_lists(pairs_, n);
   refresh_coefficients();
   assign_slices();

@@ -25,8 +25,10 @@ namespace gouge::test {
 // z, on the 180 plate spheres of that range. The bottom plate slides at 1 m/s,
 // the top plate holds 22 N (10 MPa over its quarter) as a force-driven rigid
 // body. The skin is 1 µm, so the list is rebuilt every few tens of steps.
-// wall_friction > 0 makes the side walls frictional (wall springs in play).
-inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_friction = 0.0) {
+// wall_friction > 0 makes the side walls frictional (wall springs in play);
+// track_energy turns on the energy budget.
+inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_friction = 0.0,
+                                                   bool track_energy = false) {
   constexpr double cut = 2.75e-3, width = 0.8e-3, plate_diameter = 150e-6;  // m
   MaterialTable materials;
   const int grain = materials.add({"grain", youngs, poisson, density});
@@ -37,6 +39,7 @@ inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_fric
   settings.time_step = 1e-8;
   settings.skin = 1e-6;
   settings.threads = threads;
+  settings.track_energy = track_energy;
   settings.force_kernel = ForceKernel::automatic;
   auto sim = std::make_unique<Simulation>(settings, std::move(materials));
 

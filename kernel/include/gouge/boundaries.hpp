@@ -43,6 +43,7 @@ struct RigidGroup {
   Eigen::Vector3d contact_force =
       Eigen::Vector3d::Zero();  // N, sum of the grains' forces on the members
   Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // m, since the group was added
+  double work = 0.0;  // J, done on the grains since the group was added
 };
 
 }  // namespace gouge

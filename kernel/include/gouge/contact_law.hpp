@@ -45,18 +45,26 @@ struct ContactOutput {
   Real torque_x, torque_y,
       torque_z;       // n × F_t, N; the torque on i is r_i' (n × F_t), on j r_j' (n × F_t)
   Real normal_force;  // F_n, N (positive is repulsive)
+  // Where the energy goes, for the energy budget (zero out of contact):
+  Real normal_damping_power;      // γ_n (u·n)², W, dissipated by normal damping
+  Real tangential_damping_power;  // γ_t |u_t|², W, by tangential damping (sticking only)
 };
 
-// Elastic energy of the contact, J: U = 2/5 k_n δ² + ½ k_t |ξ|².
+// Elastic energy of the contact, J: U = 2/5 k_n δ² + ½ k_t |ξ|², as its
+// normal (Hertz, 2/5 k_n δ² = 8/15 E* √R* δ^{5/2}) and tangential parts.
 template <class Real>
-Real contact_elastic_energy(const ContactCoefficients<Real>& k, Real overlap,
-                            const TangentialSpring<Real>& spring) {
+struct ContactEnergy {
+  Real normal, tangential;
+};
+template <class Real>
+ContactEnergy<Real> contact_elastic_energy(const ContactCoefficients<Real>& k, Real overlap,
+                                           const TangentialSpring<Real>& spring) {
   using lane::sqrt;
   const Real normal_stiffness = k.stiffness * sqrt(overlap);
   const Real tangential_stiffness = k.tangential_stiffness_ratio * normal_stiffness;
   const Real spring_squared = spring.x * spring.x + spring.y * spring.y + spring.z * spring.z;
-  return Real(0.4) * normal_stiffness * overlap * overlap +
-         Real(0.5) * tangential_stiffness * spring_squared;
+  return {Real(0.4) * normal_stiffness * overlap * overlap,
+          Real(0.5) * tangential_stiffness * spring_squared};
 }
 
 // Evaluates the law and advances the spring by history_time_step (the time
@@ -138,6 +146,10 @@ ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoe
   out.torque_y = in.normal_z * tangential_x - in.normal_x * tangential_z;
   out.torque_z = in.normal_x * tangential_y - in.normal_y * tangential_x;
   out.normal_force = normal;
+  const Real slide_squared = slide_x * slide_x + slide_y * slide_y + slide_z * slide_z;
+  out.normal_damping_power = select(touching, normal_damping * approach * approach, zero);
+  out.tangential_damping_power =
+      select(touching, select(sliding, zero, tangential_damping * slide_squared), zero);
   return out;
 }
 

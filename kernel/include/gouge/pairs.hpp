@@ -31,6 +31,14 @@ struct PairList {
       tangential_damping_ratio, friction;
   // Tangential spring ξ of i against j, m. Zero when the pair is apart.
   AlignedVector<double> spring_x, spring_y, spring_z;
+  // Energy budget of this pair, J (accumulated when the simulation tracks
+  // energy; carried across rebuilds like the springs): dissipated by normal
+  // and by tangential damping, and the work the contact force took from the
+  // relative motion, −∫ F·u dt by the trapezoid rule in F, which is what
+  // velocity Verlet's kinetic energy actually loses to it.
+  AlignedVector<double> dissipated_normal, dissipated_tangential, contact_work;
+  // With energy tracked: the force on i of the last pass, N (the trapezoid's other end).
+  AlignedVector<double> last_force_x, last_force_y, last_force_z;
   // Results of the force pass, one cache line per pair: the gather reads each
   // pair's result once for each partner, in an order that jumps around the
   // list, so one line per pair beats seven separate arrays (measured: gouge-bench).

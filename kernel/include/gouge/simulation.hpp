@@ -39,6 +39,21 @@ struct SimulationSettings {
   Box box;
   int threads = 0;  // 0: every core TBB sees
   ForceKernel force_kernel = ForceKernel::automatic;
+  // Accumulate the energy budget (dissipation per contact, work of the
+  // boundaries). Costs some memory traffic in the pair pass; off by default.
+  bool track_energy = false;
+};
+
+// Where the energy has gone since the start, J (Simulation::energy_budget).
+// With energy tracked, kinetic + elastic + the three dissipations − boundary_work
+// stays equal to its initial value up to the integration error.
+struct EnergyBudget {
+  double kinetic = 0.0;             // translational + rotational, free grains
+  double elastic = 0.0;             // stored in pair and wall contacts
+  double normal_damping = 0.0;      // dissipated by normal damping
+  double tangential_damping = 0.0;  // dissipated by tangential damping
+  double friction = 0.0;            // dissipated by frictional sliding
+  double boundary_work = 0.0;       // done on the grains by rigid groups and moving walls
 };
 
 // Wall-clock seconds spent in each phase since construction (or reset).
@@ -105,6 +120,7 @@ class Simulation {
       const;  // J, stored in pair and wall contacts, U = 2/5 k_n δ² + ½ k_t |ξ|²
   Eigen::Vector3d momentum() const;    // kg m/s, free grains
   std::int64_t contact_count() const;  // pair contacts (δ > 0), walls excluded
+  EnergyBudget energy_budget() const;  // dissipations and work are zero unless tracked
 
   const PhaseTimes& phase_times() const { return times_; }
   void reset_phase_times() { times_ = PhaseTimes{}; }
@@ -118,6 +134,7 @@ class Simulation {
  private:
   void rebuild();
   void refresh_coefficients();
+  ContactEnergy<double> stored_energy() const;  // elastic energy in pair and wall contacts
   void pack_kinematics();
   void integrate_first_half();
   void pair_forces(bool advance_history);
@@ -156,7 +173,20 @@ class Simulation {
   // pairs whose first particle is in it, so data stays in that core's caches:
   // particles [particle_slices_[t], particle_slices_[t+1]), pairs likewise.
   std::vector<std::size_t> particle_slices_, pair_slices_;
-  std::vector<double> slice_largest_;  // per slice: largest squared displacement since the build
+  std::vector<double> slice_largest_;
+  struct DissipationTotals {
+    double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
+  };
+  // Dissipation of pairs that left the list and of removed particles, J
+  // (friction: their tangential spring work, as in the pairs' own arrays).
+  DissipationTotals retired_dissipation_;
+  double retired_wall_work_ = 0.0;
+  double initial_elastic_energy_ = 0.0;  // J, held by the contacts when the budget started
+  bool budget_started_ = false;
+  std::vector<std::array<int, 3>> wall_last_forces_;  // particle fields: each wall's last force
+  std::array<int, 4> wall_energy_fields_{};  // per particle: wall dissipation (3) and wall work, J
+  std::vector<Eigen::Vector3d>
+      previous_group_forces_;  // per slice: largest squared displacement since the build
   ForceKernel kernel_ = ForceKernel::scalar;
   struct ThreadArena;  // the TBB arena, kept out of the public header
   std::unique_ptr<ThreadArena> arena_;

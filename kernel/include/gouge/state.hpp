@@ -20,7 +20,15 @@ struct KernelState {
   AlignedVector<std::int64_t> pair_first, pair_second;  // particle indices, i < j
   AlignedVector<double> pair_shift_x;                   // m, periodic image
   AlignedVector<double> spring_x, spring_y, spring_z;   // m, tangential springs ξ
-  AlignedVector<double> built_x, built_y, built_z;      // m, positions at the last build
+  // J, energy each pair has dissipated (normal damping, tangential damping, sliding)
+  AlignedVector<double> dissipated_normal, dissipated_tangential, contact_work;
+  AlignedVector<double> last_force_x, last_force_y, last_force_z;  // N, force on i of the last pass
+  // J, dissipated by pairs and particles that are gone; work of walls on removed particles
+  double retired_normal = 0.0, retired_tangential = 0.0, retired_work = 0.0,
+         retired_wall_work = 0.0;
+  double initial_elastic_energy = 0.0;  // J, when the budget started
+  bool budget_started = false;
+  AlignedVector<double> built_x, built_y, built_z;  // m, positions at the last build
   std::vector<PlanarWall> walls;
   std::vector<RigidGroup> groups;
   double time = 0.0;        // s

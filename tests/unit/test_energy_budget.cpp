@@ -1,0 +1,163 @@
+// The energy budget (Simulation::energy_budget): every joule the contacts take
+// out of the motion is accounted for as normal damping, tangential damping or
+// frictional sliding, and the boundaries' work is what they put in.
+//  - impacts in free space and on a wall: the kinetic energy lost equals the
+//    dissipation reported, category by category where the physics separates
+//    them (a frictionless impact dissipates only by normal damping);
+//  - a sheared packing with plates and frictional walls: kinetic + elastic +
+//    dissipated − boundary work stays at its initial value within 1% of the
+//    energy that flowed through the system;
+//  - tracking the budget does not change the trajectory.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics.hpp"
+#include "sheared_packing.hpp"
+
+namespace gouge::test {
+namespace {
+
+double dissipated(const EnergyBudget& b) {
+  return b.normal_damping + b.tangential_damping + b.friction;
+}
+
+// Two 60 µm spheres meet at `speed` along x with an offset in y (impact
+// parameter as a fraction of 2r), e = 0.87, friction μ.
+std::unique_ptr<Simulation> two_spheres(double speed, double offset, double friction) {
+  MaterialTable materials;
+  const int grain = materials.add({"grain", youngs, poisson, density});
+  materials.set_interaction(grain, grain, {friction, 0.87});
+  SimulationSettings settings;
+  settings.time_step = 1e-10;
+  settings.skin = 5e-6;
+  settings.threads = 1;
+  settings.track_energy = true;
+  auto sim = std::make_unique<Simulation>(settings, std::move(materials));
+  // 1 µm apart in x before they touch, at x separation √((2r)² − y²).
+  const double r = 60e-6, y = offset * 2.0 * r, x = std::sqrt(4.0 * r * r - y * y) + 1e-6;
+  sim->add_particle(
+      {{-0.5 * x, -0.5 * y, 0.0}, {0.5 * speed, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, grain});
+  sim->add_particle({{0.5 * x, 0.5 * y, 0.0}, {-0.5 * speed, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, grain});
+  return sim;
+}
+
+// Runs until the pair has touched and separated again.
+void collide(Simulation& sim) {
+  bool touched = false;
+  for (int s = 0; s < 200000; ++s) {
+    sim.step();
+    const bool touching = sim.contact_count() > 0;
+    if (touched && !touching) return;
+    touched = touched || touching;
+  }
+  FAIL() << "the spheres never separated";
+}
+
+TEST(EnergyBudget, HeadOnImpactDissipatesByNormalDampingOnly) {
+  auto sim = two_spheres(1.0, 0.0, 0.5);
+  const double before = sim->kinetic_energy();
+  collide(*sim);
+  const EnergyBudget b = sim->energy_budget();
+  std::printf("head-on: lost %.6e J, normal damping %.6e J\n", before - b.kinetic,
+              b.normal_damping);
+  EXPECT_GT(b.normal_damping, 0.1 * before);  // e = 0.87 loses 1 − e² ≈ 24%
+  EXPECT_NEAR(b.normal_damping / (before - b.kinetic), 1.0, 1e-3);
+  // Only rounding leaves any tangential motion in a head-on impact; friction,
+  // the budget's remainder, holds just the O(dt) error of the damping count.
+  EXPECT_LT(std::abs(b.tangential_damping), 1e-12 * before);
+  EXPECT_LT(std::abs(b.friction), 1e-4 * before);
+}
+
+TEST(EnergyBudget, ObliqueImpactsBalance) {
+  for (double friction : {0.1, 0.5}) {
+    for (double offset : {0.3, 0.7}) {
+      auto sim = two_spheres(1.0, offset, friction);
+      const double before = sim->kinetic_energy();
+      collide(*sim);
+      const EnergyBudget b = sim->energy_budget();
+      std::printf("mu %.1f offset %.1f: lost %.6e J, normal %.3e, tangential %.3e, friction %.3e\n",
+                  friction, offset, before - b.kinetic, b.normal_damping, b.tangential_damping,
+                  b.friction);
+      EXPECT_GT(b.tangential_damping, 0.0);
+      EXPECT_NEAR(dissipated(b) / (before - b.kinetic), 1.0, 1e-4);
+    }
+  }
+}
+
+TEST(EnergyBudget, WallImpactBalances) {
+  MaterialTable materials;
+  const int grain = materials.add({"grain", youngs, poisson, density});
+  const int wall = materials.add({"wall", youngs, poisson, density});
+  materials.set_interaction(grain, wall, {0.3, 0.87});
+  SimulationSettings settings;
+  settings.time_step = 1e-10;
+  settings.skin = 5e-6;
+  settings.threads = 1;
+  settings.track_energy = true;
+  Simulation sim(settings, std::move(materials));
+  sim.add_wall({"floor", {0.0, 0.0, 1.0}, 0.0, {0.0, 0.0, 0.0}, wall});
+  const double r = 60e-6;
+  const auto id =
+      sim.add_particle({{0.0, 0.0, r + 0.5e-6}, {2.0, 0.0, -0.5}, {0.0, 0.0, 0.0}, r, grain});
+  const double before = sim.kinetic_energy();
+  bool touched = false;
+  for (int s = 0; s < 100000; ++s) {
+    sim.step();
+    const bool touching = body(sim, id).x.z() < r;
+    if (touched && !touching) break;
+    touched = touched || touching;
+  }
+  ASSERT_TRUE(touched);
+  const EnergyBudget b = sim.energy_budget();
+  std::printf("wall: lost %.6e J, normal %.3e, tangential %.3e, friction %.3e\n",
+              before - b.kinetic, b.normal_damping, b.tangential_damping, b.friction);
+  EXPECT_GT(b.friction, 0.0);  // steep tangential speed: gross sliding
+  EXPECT_NEAR(dissipated(b) / (before - b.kinetic), 1.0, 1e-4);
+}
+
+TEST(EnergyBudget, ShearedPackingBalancesWithinOnePercent) {
+  auto sim = sheared_packing(2, 0.3, true);
+  sim->compute_forces();
+  const EnergyBudget start = sim->energy_budget();
+  const double initial = start.kinetic + start.elastic;
+  sim->run(3000);
+  const EnergyBudget end = sim->energy_budget();
+  const double total = end.kinetic + end.elastic + dissipated(end) - end.boundary_work;
+  const double flow = dissipated(end) + std::abs(end.boundary_work);
+  std::printf(
+      "sheared: work %.4e J, dissipated %.4e (n %.3e, t %.3e, f %.3e), kinetic %.3e, elastic %.3e, "
+      "imbalance %.3e of the flow\n",
+      end.boundary_work, dissipated(end), end.normal_damping, end.tangential_damping, end.friction,
+      end.kinetic, end.elastic, (total - initial) / flow);
+  EXPECT_GT(end.boundary_work, 0.0);
+  EXPECT_GT(end.friction, 0.0);
+  EXPECT_LT(std::abs(total - initial), 0.01 * flow);
+}
+
+TEST(EnergyBudget, TrackingDoesNotChangeTheTrajectory) {
+  auto tracked = sheared_packing(2, 0.3, true);
+  auto plain = sheared_packing(2, 0.3, false);
+  tracked->run(300);
+  plain->run(300);
+  expect_bitwise_equal(*tracked, *plain);
+}
+
+}  // namespace
+}  // namespace gouge::test
+
+namespace gouge::test {
+namespace {
+
+TEST(EnergyBudget, SameBitsForAnyThreadCount) {
+  auto one = sheared_packing(1, 0.3, true);
+  auto two = sheared_packing(2, 0.3, true);
+  one->run(300);
+  two->run(300);
+  const EnergyBudget a = one->energy_budget(), b = two->energy_budget();
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+}
+
+}  // namespace
+}  // namespace gouge::test
