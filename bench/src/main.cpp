@@ -62,6 +62,17 @@ void shear8k_step(benchmark::State& state, ForceKernel kernel) {
   state.SetItemsProcessed(steps * static_cast<std::int64_t>(grain_count(*simulation)));
 }
 
+// The cost of the energy budget: shear8k at one thread with tracking on.
+void shear8k_energy(benchmark::State& state) {
+  gouge::bench::Shear8kOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  options.track_energy = true;
+  auto simulation = gouge::bench::make_shear8k(options);
+  const std::int64_t steps = time_steps(state, *simulation);
+  report_phases(state, *simulation,
+                static_cast<double>(steps) * static_cast<double>(grain_count(*simulation)));
+}
+
 // The contact kernel alone: pairs and contacts per second in the force pass.
 void contact_kernel(benchmark::State& state, ForceKernel kernel) {
   gouge::bench::Shear8kOptions options;
@@ -110,6 +121,13 @@ BENCHMARK_CAPTURE(shear8k_step, scaling, ForceKernel::automatic)
     ->Args({1, 16})
     ->Iterations(400)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(shear8k_energy)
+    ->Name("shear8k_step/simd_energy")
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Iterations(4000)
+    ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(contact_kernel, scalar, ForceKernel::scalar)
     ->Iterations(2000)

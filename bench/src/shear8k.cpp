@@ -80,6 +80,7 @@ std::unique_ptr<Simulation> make_shear8k(const Shear8kOptions& options) {
   settings.box.length_x = length;
   settings.threads = options.threads;
   settings.force_kernel = options.force_kernel;
+  settings.track_energy = options.track_energy;
   auto simulation = std::make_unique<Simulation>(settings, std::move(materials));
 
   RigidGroup bottom;

@@ -14,6 +14,7 @@ struct Shear8kOptions {
   int tiles_x = 1;       // copies of the packing along the periodic x axis
   int threads = 1;
   ForceKernel force_kernel = ForceKernel::automatic;
+  bool track_energy = false;  // the energy budget (SimulationSettings::track_energy)
 };
 
 // Builds the simulation exactly as shear8k.md describes; throws std::runtime_error

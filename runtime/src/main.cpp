@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "config/command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gouge: DEM of sheared granular fault gouge with grain fragmentation"};
@@ -24,10 +25,19 @@ int main(int argc, char** argv) {
   CLI::App* info_command =
       app.add_subcommand("info", "Print the SIMD kernel chosen, threads and build facts");
 
+  gouge::config::ConfigCommandOptions config;
+  CLI::App* config_command = app.add_subcommand(
+      "config", "Print the complete configuration as TOML, a comment per key (exit 2 if invalid)");
+  config_command->add_option("file", config.file, "TOML file read on top of the preset");
+  config_command->add_option("--preset", config.preset, "Built-in preset: default or paper");
+  config_command->add_option("--set", config.overrides, "Override one key: section.key=value")
+      ->allow_extra_args(false);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo_command->parsed()) return gouge::cli::run_demo(demo);
     if (info_command->parsed()) return gouge::cli::print_info();
+    if (config_command->parsed()) return gouge::config::run_config_command(config);
   } catch (const std::exception& error) {
     std::cerr << "gouge: " << error.what() << "\n";
     return 1;
