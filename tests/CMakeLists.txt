@@ -14,6 +14,7 @@ add_executable(gouge-unit-tests
   unit/test_threads.cpp
   unit/test_state.cpp
   unit/test_energy_budget.cpp
+  unit/test_remove.cpp
 )
 # The shear8k reference run takes ~15 s; it is an integration test, left out of
 # the sanitizer run (which takes the label "unit").

@@ -99,13 +99,26 @@ std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
 }
 
 void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
+  // One pass over the particles, however many are removed (a breakage pass
+  // removes many parents at once).
   std::vector<bool> remove(particles_.size(), false);
-  for (std::int64_t identifier : ids) {
-    const std::int64_t index = index_of(identifier);
-    if (index < 0)
-      throw std::invalid_argument("particle id = " + std::to_string(identifier) +
-                                  " does not exist");
-    remove[static_cast<std::size_t>(index)] = true;
+  std::vector<std::int64_t> wanted(ids.begin(), ids.end());
+  std::sort(wanted.begin(), wanted.end());
+  std::size_t found = 0;
+  for (std::size_t q = 0; q < particles_.size(); ++q) {
+    if (std::binary_search(wanted.begin(), wanted.end(), particles_.id[q])) {
+      remove[q] = true;
+      ++found;
+    }
+  }
+  if (found !=
+      static_cast<std::size_t>(std::unique(wanted.begin(), wanted.end()) - wanted.begin())) {
+    for (std::int64_t identifier : wanted) {
+      if (index_of(identifier) < 0) {
+        throw std::invalid_argument("particle id = " + std::to_string(identifier) +
+                                    " does not exist");
+      }
+    }
   }
   // Keep the pair list readable for the history transfer at the next rebuild
   // (which works by id): renumber its particles, drop the removed ones' springs.
