@@ -6,6 +6,7 @@
 #include <array>
 
 #include "gouge/simulation.hpp"
+#include "half_kick.hpp"
 #include "thread_arena.hpp"
 
 namespace gouge {
@@ -120,24 +121,14 @@ void Simulation::gather_and_finish(bool finish_step) {
     const PlanarWall& wall = walls_[w];
     const auto& fields = wall_springs_[w];
     const auto& last = wall_last_forces_[w];
-    bool frictional = false;
-    for (const auto& c : wall_coefficients_[w])
-      frictional = frictional || c.friction > 0.0;
-    walls[w] = WallView{wall.normal.x(),
-                        wall.normal.y(),
-                        wall.normal.z(),
-                        wall.offset,
-                        wall.velocity.x(),
-                        wall.velocity.y(),
-                        wall.velocity.z(),
-                        p.field(fields[0]).data(),
-                        p.field(fields[1]).data(),
-                        p.field(fields[2]).data(),
-                        p.field(last[0]).data(),
-                        p.field(last[1]).data(),
-                        p.field(last[2]).data(),
-                        wall_coefficients_[w].data(),
-                        frictional};
+    walls[w] = WallView{wall.normal.x(),           wall.normal.y(),
+                        wall.normal.z(),           wall.offset,
+                        wall.velocity.x(),         wall.velocity.y(),
+                        wall.velocity.z(),         p.field(fields[0]).data(),
+                        p.field(fields[1]).data(), p.field(fields[2]).data(),
+                        p.field(last[0]).data(),   p.field(last[1]).data(),
+                        p.field(last[2]).data(),   wall_coefficients_[w].data(),
+                        wall_frictional_[w]};
   }
 
   for_each_slice([&](std::size_t slice) {
@@ -181,20 +172,7 @@ void Simulation::gather_and_finish(bool finish_step) {
         }
       }
       if (finish_step && q < free_count) {
-        // Second half-kick; reads before stores (the stores may alias).
-        const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
-        const double vx = p.velocity_x[q] + half_step * force[0] * inverse_mass;
-        const double vy = p.velocity_y[q] + half_step * force[1] * inverse_mass;
-        const double vz = p.velocity_z[q] + half_step * force[2] * inverse_mass;
-        const double wx = p.angular_velocity_x[q] + half_step * torque[0] * inverse_inertia;
-        const double wy = p.angular_velocity_y[q] + half_step * torque[1] * inverse_inertia;
-        const double wz = p.angular_velocity_z[q] + half_step * torque[2] * inverse_inertia;
-        p.velocity_x[q] = vx;
-        p.velocity_y[q] = vy;
-        p.velocity_z[q] = vz;
-        p.angular_velocity_x[q] = wx;
-        p.angular_velocity_y[q] = wy;
-        p.angular_velocity_z[q] = wz;
+        detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
       }
       p.force_x[q] = force[0];
       p.force_y[q] = force[1];

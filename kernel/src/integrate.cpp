@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "gouge/simulation.hpp"
+#include "half_kick.hpp"
 #include "kinematics.hpp"
 #include "thread_arena.hpp"
 
@@ -47,28 +48,21 @@ void Simulation::integrate_first_half() {
     for (std::size_t q = begin; q < std::min(end, free_count); ++q) {
       // Everything is read into locals first: the stores below may alias
       // any double array as far as the compiler knows.
-      const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
-      const double vx = p.velocity_x[q] + half_step * p.force_x[q] * inverse_mass;
-      const double vy = p.velocity_y[q] + half_step * p.force_y[q] * inverse_mass;
-      const double vz = p.velocity_z[q] + half_step * p.force_z[q] * inverse_mass;
-      const double wx = p.angular_velocity_x[q] + half_step * p.torque_x[q] * inverse_inertia;
-      const double wy = p.angular_velocity_y[q] + half_step * p.torque_y[q] * inverse_inertia;
-      const double wz = p.angular_velocity_z[q] + half_step * p.torque_z[q] * inverse_inertia;
+      const double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
+      const double torque[3] = {p.torque_x[q], p.torque_y[q], p.torque_z[q]};
+      const detail::Velocities kicked = detail::half_kick(p, q, half_step, force, torque);
+      const double vx = kicked.vx, vy = kicked.vy, vz = kicked.vz;
       const double x = p.position_x[q] + dt * vx;
       const double y = p.position_y[q] + dt * vy;
       const double z = p.position_z[q] + dt * vz;
       const double radius = p.radius[q];
       moved(q, x, y, z);
-      p.velocity_x[q] = vx;
-      p.velocity_y[q] = vy;
-      p.velocity_z[q] = vz;
-      p.angular_velocity_x[q] = wx;
-      p.angular_velocity_y[q] = wy;
-      p.angular_velocity_z[q] = wz;
+      detail::store_velocities(p, q, kicked);
       p.position_x[q] = x;
       p.position_y[q] = y;
       p.position_z[q] = z;
-      records[q] = detail::Kinematics{x, y, z, radius, vx, vy, vz, 0.0, wx, wy, wz, 0.0};
+      records[q] = detail::Kinematics{x,  y,   z,         radius,    vx,        vy,
+                                      vz, 0.0, kicked.wx, kicked.wy, kicked.wz, 0.0};
     }
     for (std::size_t q = std::max(begin, free_count); q < end; ++q) {
       const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;

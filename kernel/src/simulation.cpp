@@ -283,6 +283,7 @@ void Simulation::refresh_coefficients() {
     pairs_.friction[k] = c.friction;
   }
   wall_coefficients_.assign(walls_.size(), {});
+  wall_frictional_.assign(walls_.size(), false);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     auto& coefficients = wall_coefficients_[w];
     coefficients.resize(free_count_);
@@ -290,6 +291,7 @@ void Simulation::refresh_coefficients() {
       coefficients[q] = pair_coefficients(
           pair_constants_[static_cast<std::size_t>(p.material[q] * materials + walls_[w].material)],
           p.radius[q], std::numeric_limits<double>::infinity(), p.inverse_mass[q], 0.0);
+      wall_frictional_[w] = wall_frictional_[w] || coefficients[q].friction > 0.0;
     }
   }
 }

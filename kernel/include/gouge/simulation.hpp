@@ -156,6 +156,8 @@ class Simulation {
   std::vector<std::array<int, 3>> wall_springs_;  // particle fields holding each wall's ξ
   // Law coefficients of each wall against each particle, refreshed at rebuilds.
   std::vector<std::vector<ContactCoefficients<double>>> wall_coefficients_;
+  std::vector<bool>
+      wall_frictional_;  // whether a wall's springs can be non-zero (any particle has μ > 0)
   std::vector<RigidGroup> groups_;
   std::size_t free_count_ = 0;  // free grains occupy [0, free_count_), members the rest
 
