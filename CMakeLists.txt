@@ -35,6 +35,7 @@ if(GOUGE_NATIVE)
 endif()
 
 add_subdirectory(kernel)
+add_subdirectory(breakage)
 add_subdirectory(runtime)
 
 add_subdirectory(bench)

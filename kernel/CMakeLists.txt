@@ -16,6 +16,7 @@ add_library(gouge_kernel STATIC
   src/simd.cpp
   src/simulation.cpp
   src/state.cpp
+  src/wall_contacts.cpp
 )
 add_library(gouge::kernel ALIAS gouge_kernel)
 set_target_properties(gouge_kernel PROPERTIES EXPORT_NAME kernel OUTPUT_NAME gouge_kernel POSITION_INDEPENDENT_CODE ON)

@@ -37,3 +37,32 @@ add_library(gouge::config ALIAS gouge_config)
 target_include_directories(gouge_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gouge_config PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
 gouge_warnings(gouge_config)
+
+# The sample: random non-overlapping insertion and CSV particle files (src/sample).
+add_subdirectory(src/sample)
+
+# The shear-cell driver of `gouge run` (src/run): sample, plates, servo, phases, series, snapshots,
+# checkpoints, blow-up detection, progress and summary. A library so the tests can drive it.
+add_library(gouge_run STATIC
+  src/run/command.cpp
+  src/run/driver.cpp
+  src/run/fragmentation.cpp
+  src/run/health.cpp
+  src/run/interrupt.cpp
+  src/run/kernel_checkpoint.cpp
+  src/run/progress.cpp
+  src/run/run_state.cpp
+  src/run/sample_setup.cpp
+  src/run/series.cpp
+  src/run/servo.cpp
+  src/run/shear_cell.cpp
+  src/run/snapshot.cpp
+  src/run/snapshot_stress.cpp
+  src/run/summary.cpp
+)
+add_library(gouge::run ALIAS gouge_run)
+target_include_directories(gouge_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gouge_run PUBLIC gouge::kernel gouge::breakage gouge::config gouge::output
+                                       gouge::sample fmt::fmt)
+gouge_warnings(gouge_run)
+target_link_libraries(gouge PRIVATE gouge_run)

@@ -30,3 +30,6 @@ gtest_discover_tests(gouge-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS uni
 gtest_discover_tests(gouge-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 add_subdirectory(output)
 add_subdirectory(config)
+add_subdirectory(sample)
+add_subdirectory(breakage)
+add_subdirectory(run)

@@ -6,6 +6,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+#include <cstdio>
+#include <filesystem>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "config/config.hpp"
+#include "gouge/breakage/pass.hpp"
+#include "run/driver.hpp"
 #include "shear8k.hpp"
 
 namespace {
@@ -98,8 +109,114 @@ void neighbour_build(benchmark::State& state) {
   state.counters["pairs"] = static_cast<double>(simulation->pairs().count);
 }
 
+// `gouge run` on shear8k, sheared at once from the packing as the kernel
+// benchmark does (loading.prepare = false), against the kernel alone
+// (shear8k_step/simd_energy: the same kernel work, energy budget on). The
+// figure is the step loop's wall time per grain-step with every output in it:
+// series rows, snapshots (with the particle stresses) and the final
+// checkpoint; set-up (reading the packing, the first checkpoint) is left out
+// as it does not grow with the run. Args: threads, steps between series rows,
+// steps between snapshots; 8000 steps per run.
+void gouge_run_shear8k(benchmark::State& state) {
+  gouge::config::Config config = gouge::config::default_config();
+  config.sample.particle_file = gouge::bench::shear8k_default_path();
+  config.sample.length = 11e-3;
+  config.run.steps = 8000;
+  config.run.series_every = state.range(1);
+  config.run.snapshot_every = state.range(2);
+  config.run.checkpoint_every = 0;
+  config.loading.prepare = false;
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("gouge-bench-run-" + std::to_string(getpid()));
+  std::FILE* quiet = std::fopen("/dev/null", "w");
+  gouge::run::RunReport total;
+  for (auto _ : state) {
+    std::filesystem::remove_all(directory);
+    config.run.output_directory = directory.string();
+    gouge::run::RunReport report;
+    gouge::run::RunRequest request;
+    request.config = config;
+    request.directory = directory;
+    request.threads = static_cast<int>(state.range(0));
+    request.log = quiet;
+    request.report = &report;
+    if (gouge::run::run_shear_cell(request) != 0) state.SkipWithError("gouge run failed");
+    state.SetIterationTime(report.loop_seconds);
+    total.loop_seconds += report.loop_seconds;
+    total.kernel_seconds += report.kernel_seconds;
+    total.output_seconds += report.output_seconds;
+    total.steps += report.steps;
+    total.grains = report.grains;
+  }
+  std::fclose(quiet);
+  std::filesystem::remove_all(directory);
+  const double to_ns = 1e9 / (static_cast<double>(total.steps) * static_cast<double>(total.grains));
+  state.counters["ns_per_grain_step"] = total.loop_seconds * to_ns;
+  state.counters["kernel_ns"] = total.kernel_seconds * to_ns;
+  state.counters["output_ns"] = total.output_seconds * to_ns;
+  state.counters["threads"] = static_cast<double>(state.range(0));
+}
+
+// The breakage pass on shear8k after 200 steps of shear, from the same state
+// every iteration (restored outside the timing), with grain strengths from
+// q_crit = range(0) MPa (0: inf, the cost of only computing the stresses).
+// Its cost amortised over the paper's check interval of 5000 steps is
+// amortised_ns_per_grain_step, to set against shear8k_step's ns_per_grain_step.
+void breakage_pass_shear8k(benchmark::State& state) {
+  gouge::bench::Shear8kOptions options;
+  options.threads = static_cast<int>(state.range(1));
+  options.track_energy = true;
+  auto simulation = gouge::bench::make_shear8k(options);
+  gouge::breakage::BreakageSettings settings;
+  settings.law = {state.range(0) > 0 ? static_cast<double>(state.range(0)) * 1e6 : INFINITY, 2.17,
+                  250e-6};
+  settings.min_diameter = 70e-6;
+  settings.fragment_material = 0;
+  std::mt19937_64 random(1);
+  gouge::breakage::assign_strengths(*simulation, settings.law, random);
+  simulation->run(200);
+  const gouge::KernelState start = simulation->save_state();
+  const std::mt19937_64 start_random = random;
+  gouge::breakage::PassBuffers buffers;
+  double broken = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    simulation->restore_state(start);
+    simulation->compute_forces();
+    random = start_random;
+    const auto started = std::chrono::steady_clock::now();
+    const auto result = gouge::breakage::breakage_pass(*simulation, settings, random, buffers);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    state.SetIterationTime(elapsed);
+    seconds += elapsed;
+    broken += static_cast<double>(result.broken.size());
+  }
+  const double passes = static_cast<double>(state.iterations());
+  state.counters["broken"] = broken / passes;
+  state.counters["amortised_ns_per_grain_step"] =
+      seconds / passes * 1e9 / (5000.0 * static_cast<double>(grain_count(*simulation)));
+}
+
 }  // namespace
 
+BENCHMARK(breakage_pass_shear8k)
+    ->Name("breakage_pass/shear8k")
+    ->ArgNames({"q_crit_MPa", "threads"})
+    ->Args({0, 1})
+    ->Args({40, 1})
+    ->Args({25, 1})
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(gouge_run_shear8k)
+    ->Name("gouge_run/shear8k")
+    ->ArgNames({"threads", "series_every", "snapshot_every"})
+    ->Args({1, 1000, 4000})
+    ->Args({2, 1000, 4000})
+    ->Args({1, 100, 1000})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(shear8k_step, simd, ForceKernel::automatic)
     ->ArgNames({"threads", "tiles"})
     ->Args({1, 1})
@@ -126,6 +243,7 @@ BENCHMARK(shear8k_energy)
     ->Name("shear8k_step/simd_energy")
     ->ArgName("threads")
     ->Arg(1)
+    ->Arg(2)
     ->Iterations(4000)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();

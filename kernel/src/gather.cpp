@@ -8,6 +8,7 @@
 #include "gouge/simulation.hpp"
 #include "half_kick.hpp"
 #include "thread_arena.hpp"
+#include "wall_input.hpp"
 
 namespace gouge {
 
@@ -46,19 +47,11 @@ struct WallEnergy {
 [[gnu::noinline]] void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q,
                                     double overlap, double history_time_step, bool store_history,
                                     const WallEnergy& energy, double force[3], double torque[3]) {
-  // n from the particle to the wall is −(wall normal); lever to the overlap centre r − δ/2.
-  const double nx = -wall.normal_x, ny = -wall.normal_y, nz = -wall.normal_z;
-  const double lever = p.radius[q] - 0.5 * (overlap > 0.0 ? overlap : 0.0);
-  const double sx = lever * p.angular_velocity_x[q], sy = lever * p.angular_velocity_y[q],
-               sz = lever * p.angular_velocity_z[q];
-  // u = v − v_wall + (r' ω) × n
-  const ContactInput<double> in{nx,
-                                ny,
-                                nz,
-                                overlap,
-                                p.velocity_x[q] - wall.velocity_x + sy * nz - sz * ny,
-                                p.velocity_y[q] - wall.velocity_y + sz * nx - sx * nz,
-                                p.velocity_z[q] - wall.velocity_z + sx * ny - sy * nx};
+  const double normal[3] = {wall.normal_x, wall.normal_y, wall.normal_z};
+  const double velocity[3] = {wall.velocity_x, wall.velocity_y, wall.velocity_z};
+  double lever = 0.0;
+  const ContactInput<double> in =
+      detail::wall_contact_input(normal, velocity, p, q, overlap, lever);
   TangentialSpring<double> spring{wall.spring_x[q], wall.spring_y[q], wall.spring_z[q]};
   const ContactOutput<double> out =
       hertz_mindlin(in, wall.coefficients[q], spring, history_time_step, overlap > 0.0);

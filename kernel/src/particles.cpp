@@ -65,6 +65,17 @@ int ParticleStore::add_field(const std::string& name, double initial_value) {
   return static_cast<int>(fields_.size()) - 1;
 }
 
+void ParticleStore::set_next_id(std::int64_t next) {
+  for (const std::int64_t present : id) {
+    if (present >= next) {
+      throw std::invalid_argument("next particle id = " + std::to_string(next) +
+                                  " is not above the id " + std::to_string(present) +
+                                  " of a particle present");
+    }
+  }
+  next_id_ = next;
+}
+
 int ParticleStore::field_index(const std::string& name) const {
   for (std::size_t k = 0; k < fields_.size(); ++k)
     if (fields_[k].name == name) return static_cast<int>(k);

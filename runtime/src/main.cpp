@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "config/command.hpp"
+#include "run/command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gouge: DEM of sheared granular fault gouge with grain fragmentation"};
@@ -33,11 +34,28 @@ int main(int argc, char** argv) {
   config_command->add_option("--set", config.overrides, "Override one key: section.key=value")
       ->allow_extra_args(false);
 
+  gouge::run::RunCommandOptions run;
+  CLI::App* run_command = app.add_subcommand(
+      "run",
+      "Prepare, confine and shear a gouge layer; writes RUN_DIR/run.h5 (+ run.xmf for ParaView) "
+      "and checkpoints. Without a config: the built-in default (about 2000 grains, a few minutes)");
+  run_command->add_option("config", run.file, "TOML file read on top of the preset");
+  run_command->add_option("--preset", run.preset, "Built-in preset: default or paper");
+  run_command->add_option("--set", run.overrides, "Override one key: section.key=value")
+      ->allow_extra_args(false);
+  run_command->add_option("-o,--output", run.output_directory,
+                          "Run directory (replaces run.output_directory)");
+  run_command->add_option("--threads", run.threads, "Threads (replaces run.threads; 0: keep)")
+      ->check(CLI::Range(0, 1024));
+  run_command->add_flag("--resume", run.resume,
+                        "Continue the run in RUN_DIR from its last checkpoint (or start it)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo_command->parsed()) return gouge::cli::run_demo(demo);
     if (info_command->parsed()) return gouge::cli::print_info();
     if (config_command->parsed()) return gouge::config::run_config_command(config);
+    if (run_command->parsed()) return gouge::run::run_command(run);
   } catch (const std::exception& error) {
     std::cerr << "gouge: " << error.what() << "\n";
     return 1;

@@ -70,8 +70,9 @@ TEST(Presets, PaperIsTable1) {
   EXPECT_EQ(c.run.duration, 0.75);
 }
 
-// The default is the paper's layer in a shorter period: the same solid fraction, ~2000 grains.
-TEST(Presets, DefaultIsAShorterPaperLayer) {
+// The default is the paper's layer in half its period and half its thickness: the same solid
+// fraction, ~2000 grains.
+TEST(Presets, DefaultIsAShorterThinnerPaperLayer) {
   const Config d = default_config(), p = paper_config();
   EXPECT_EQ(d.sample.grains, 2000);
   const auto fraction = [](const Config& c) {
@@ -308,7 +309,7 @@ TEST(Render, RoundTripsAwkwardValues) {
   TemporaryDirectory directory;
   const auto particles = directory.write("we\"ird\\name.csv", testing::particle_header);
   Config c = default_config();
-  c.sample.length = 2.75e-3 + 1.0 / 3.0 * 1e-6;  // no short text in mm
+  c.sample.length = 5.5e-3 + 1.0 / 3.0 * 1e-6;  // no short text in mm
   c.sample.diameter_min = 90e-6 * (1.0 + 1e-15);
   c.loading.servo_gain = 1.0 / 7.0 * 1e-8;
   c.breakage.enabled = true;

@@ -61,6 +61,10 @@ class ParticleStore {
     return fields_[static_cast<std::size_t>(index)].name;
   }
   int field_count() const { return static_cast<int>(fields_.size()); }
+  // The value a field takes for particles appended later.
+  double field_initial_value(int index) const {
+    return fields_[static_cast<std::size_t>(index)].initial_value;
+  }
 
   // Reorders every array: new index k holds the particle at old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
@@ -69,6 +73,10 @@ class ParticleStore {
 
   // Highest identifier used so far plus one.
   std::int64_t next_id() const { return next_id_; }
+  // Restores next_id() (a checkpoint's store is rebuilt array by array, so ids
+  // of removed particles are never handed out again). Throws std::invalid_argument
+  // unless next is above every identifier present.
+  void set_next_id(std::int64_t next);
 
  private:
   struct Field {

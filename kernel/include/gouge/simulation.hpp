@@ -63,6 +63,17 @@ struct PhaseTimes {
   double total() const { return integrate + neighbour + force + gather; }
 };
 
+// One planar wall's contact with a free grain (δ > 0), from Simulation::wall_contacts:
+// what a grain's stress and potential energy need of the walls.
+struct WallContact {
+  std::size_t particle = 0;                                 // index, valid until the next rebuild
+  int wall = 0;                                             // index into walls()
+  double overlap = 0.0;                                     // δ = r − (n·x − offset), m
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();          // N, the wall's force on the grain
+  Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();  // m, x − (r − δ/2) n, overlap centre
+  double elastic_energy = 0.0;  // J, U = 2/5 k_n δ² + ½ k_t |ξ|², as elastic_energy() counts it
+};
+
 class Simulation {
  public:
   Simulation(const SimulationSettings& settings, MaterialTable materials);
@@ -121,6 +132,19 @@ class Simulation {
   Eigen::Vector3d momentum() const;    // kg m/s, free grains
   std::int64_t contact_count() const;  // pair contacts (δ > 0), walls excluded
   EnergyBudget energy_budget() const;  // dissipations and work are zero unless tracked
+  // Tells the budget that the stored elastic energy changed by `change` J
+  // outside the contact law (a breakage pass replaced and moved particles), so
+  // that the change is not taken for frictional dissipation, which the budget
+  // finds as the remainder. The caller accounts for it.
+  void rebase_elastic_energy(double change) { initial_elastic_energy_ += change; }
+  // Every wall contact of the free grains, ordered by particle, then wall, into
+  // `contacts` (cleared; its capacity is reused). The force is the wall law at
+  // the current positions, velocities and springs, history not advanced
+  // (kernel/src/wall_contacts.cpp): after compute_forces() exactly the force the
+  // last pass applied; after step() its elastic part is, but its damping terms see
+  // the velocities after the step's second half-kick. Only valid after a force pass:
+  // throws std::logic_error if the state changed since (call compute_forces()).
+  void wall_contacts(std::vector<WallContact>& contacts) const;
 
   const PhaseTimes& phase_times() const { return times_; }
   void reset_phase_times() { times_ = PhaseTimes{}; }

@@ -72,7 +72,9 @@ struct LoadingConfig {
   std::string servo;                         // "newtonian" or "proportional"
   double servo_gain = 0.0;                   // m/(s·Pa), proportional servo
   double servo_max_velocity = 0.0;           // m/s, proportional servo
+  bool prepare = true;                       // compact and settle first; false: shear at once
   double compaction_velocity = 0.0;          // m/s of the top plate while compacting
+  double compaction_friction = 0.0;          // grain–grain μ while compacting and settling
   double compaction_youngs_modulus = 0.0;    // Pa while compacting
   double compaction_time_step = 0.0;         // s while compacting
   std::int64_t compaction_settle_steps = 0;  // steps held at the target stress before shearing
@@ -127,7 +129,8 @@ inline constexpr int config_error_exit_code = 2;
 
 // ---- presets -----------------------------------------------------------------------------------
 
-// "default": about 2000 grains in a 2.75 mm period (a few minutes on two cores);
+// "default": about 2000 grains in a 5.5 mm period, a layer 0.75 mm thick, 0.02 s of shear (a
+// few minutes on two cores);
 // "paper": Wang et al., Table 1 (7996 grains, 11 × 1.5 × 0.8 mm³, 10 MPa, 12 mm/s, dt 1e-8 s).
 std::span<const std::string_view> preset_names();
 Config preset_config(std::string_view name);  // throws ConfigError for an unknown name

@@ -176,16 +176,18 @@ const std::vector<Key>& key_table() {
              "How diameters are drawn: \"uniform\", uniform in [diameter_min, diameter_max] (the "
              "paper's)."),
       quantity("sample", "length", field<&C::sample, &SampleConfig::length>, Dimension::length,
-               "mm", positive, {"2.75 mm", "11 mm"},
+               "mm", positive, {"5.5 mm", "11 mm"},
                "Period of the box along x, the shear direction."),
       quantity("sample", "width", field<&C::sample, &SampleConfig::width>, Dimension::length, "mm",
                positive, {"0.8 mm", "0.8 mm"},
                "Distance between the frictionless side walls along z."),
       quantity("sample", "thickness", field<&C::sample, &SampleConfig::thickness>,
-               Dimension::length, "mm", positive, {"1.5 mm", "1.5 mm"},
-               "Initial thickness of the layer along y, between the plates (the paper's sample is "
+               Dimension::length, "mm", positive, {"0.75 mm", "1.5 mm"},
+               "Nominal thickness of the layer along y, between the plates (the paper's sample is "
                "11 x 1.5 x 0.8 mm^3). The grains must fit into length x width x thickness at a "
-               "solid fraction of at most 0.64."),
+               "solid fraction of at most 0.64. Generated grains are inserted at random into a "
+               "region this thick, or taller when random insertion needs it (a solid fraction of "
+               "0.30), and the compaction then sets the thickness the normal stress holds."),
       quantity("sample", "density", field<&C::sample, &SampleConfig::density>, Dimension::density,
                "kg/m^3", positive, {"2900 kg/m^3", "2900 kg/m^3"},
                "Density of the grains (and of the plate spheres, for plates.top_mass = 0)."),
@@ -261,6 +263,10 @@ const std::vector<Key>& key_table() {
       quantity("loading", "servo_max_velocity",
                field<&C::loading, &LoadingConfig::servo_max_velocity>, Dimension::velocity, "mm/s",
                positive, {"100 mm/s", "100 mm/s"}, "Largest speed of the proportional servo."),
+      boolean("loading", "prepare", field<&C::loading, &LoadingConfig::prepare>, {"true", "true"},
+              "Compact the sample to the normal stress and let it settle before shearing; false "
+              "shears at once from the sample as given, the top plate under the servo from rest "
+              "(for a packing already at the stress, such as bench/data/shear8k.csv)."),
       quantity("loading", "compaction_velocity",
                field<&C::loading, &LoadingConfig::compaction_velocity>, Dimension::velocity, "m/s",
                positive, {"5 m/s", "5 m/s"},
@@ -271,6 +277,12 @@ const std::vector<Key>& key_table() {
                "GPa", positive, {"65 GPa", "65 GPa"},
                "Young's modulus while compacting; a softer one with a larger compaction_time_step "
                "compacts faster. Shearing uses material.youngs_modulus."),
+      number("loading", "compaction_friction",
+             field<&C::loading, &LoadingConfig::compaction_friction>, non_negative, {"0.0", "0.0"},
+             "Friction between grains while compacting and settling (plates and walls keep "
+             "theirs); shearing uses material.grain_friction. 0 packs the layer densely, near "
+             "random close packing, so that it dilates when shear starts, as dense gouge does; "
+             "material.grain_friction gives a looser layer that compacts instead."),
       quantity("loading", "compaction_time_step",
                field<&C::loading, &LoadingConfig::compaction_time_step>, Dimension::time, "s",
                positive, {"1e-8 s", "1e-8 s"},
@@ -344,11 +356,16 @@ const std::vector<Key>& key_table() {
                "fragments, whose limit is 5.04e-9 s with the paper's material."),
       number("breakage", "relaxation_tolerance",
              field<&C::breakage, &BreakageConfig::relaxation_tolerance>, positive, {"1e-3", "1e-3"},
-             "The overlap relaxation after a break stops once the fragment-fragment and "
-             "fragment-neighbour overlaps are below this fraction of the fragment radius."),
+             "The overlap relaxation after a break has converged once the fragment-fragment and "
+             "fragment-neighbour overlaps are below this fraction of the fragment radius (and no "
+             "other overlap has grown); then, or when it stalls, an energy descent spreads what is "
+             "left, and the break is kept only if the neighbourhood holds no more elastic energy "
+             "than before."),
       integer("breakage", "relaxation_max_iterations",
               field<&C::breakage, &BreakageConfig::relaxation_max_iterations>, at_least_one,
-              {"1000", "1000"}, "Most iterations of the overlap relaxation after a break."),
+              {"1000", "1000"},
+              "Most iterations of the overlap relaxation after a break (the energy descent after "
+              "it gets a third as many)."),
   };
   return table;
 }

@@ -31,7 +31,10 @@ std::vector<std::string> default_series_columns() {
           "plate_work",
           "normal_damping_dissipation",
           "tangential_damping_dissipation",
-          "friction_dissipation"};
+          "friction_dissipation",
+          "breakage_dissipation",
+          "step",
+          "phase"};
 }
 
 namespace {

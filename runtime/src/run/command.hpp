@@ -1,0 +1,22 @@
+#pragma once
+// `gouge run [CONFIG.toml] [--set section.key=value]... [-o RUN_DIR] [--threads N] [--resume]`
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gouge::run {
+
+struct RunCommandOptions {
+  std::optional<std::string> file;  // TOML on top of the preset
+  std::string preset = "default";
+  std::vector<std::string> overrides;           // section.key=value
+  std::optional<std::string> output_directory;  // -o, replaces run.output_directory
+  int threads = 0;                              // --threads, replaces run.threads when > 0
+  bool resume = false;
+};
+
+// Loads and checks everything, then runs; returns the exit code (driver.hpp).
+int run_command(const RunCommandOptions& options);
+
+}  // namespace gouge::run
