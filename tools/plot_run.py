@@ -7,7 +7,7 @@ Four panels against the bottom plate's shear displacement (mm): macroscopic
 friction mu = F_x / F_y on the top plate, layer thickness (plate centre to
 centre), normal stress on the top plate, and the energy budget since shearing
 began (work of the plates, and where it went: kinetic + elastic, damping,
-frictional sliding). The preparation (compaction, settling) is left out.
+frictional sliding, grain breakage). The preparation (compaction, settling) is left out.
 Reads run.h5 with h5py; the layout is in runtime/RUN.md.
 """
 import argparse
@@ -52,12 +52,14 @@ def plot(series: dict, output: pathlib.Path, title: str) -> None:
     stored = change["kinetic_energy"] + change["elastic_energy"]
     damping = change["normal_damping_dissipation"] + change["tangential_damping_dissipation"]
     axes[3].plot(displacement, work * 1e3, color="black", label="work of the plates")
+    breakage = change.get("breakage_dissipation", np.zeros_like(work))
     axes[3].stackplot(
         displacement,
         change["friction_dissipation"] * 1e3,
         damping * 1e3,
+        breakage * 1e3,
         stored * 1e3,
-        labels=["frictional sliding", "damping", "kinetic + elastic"],
+        labels=["frictional sliding", "damping", "breakage", "kinetic + elastic"],
         alpha=0.6,
     )
     axes[3].set_ylabel("energy since shear began (mJ)")

@@ -5,6 +5,7 @@ target_link_libraries(gouge-config-tests PRIVATE GTest::gtest_main gouge::config
 target_compile_definitions(gouge-config-tests PRIVATE
   GOUGE_PAPER_TOML="${PROJECT_SOURCE_DIR}/runtime/paper.toml"
   GOUGE_SHEAR8K_CSV="${PROJECT_SOURCE_DIR}/bench/data/shear8k.csv")
+target_include_directories(gouge-config-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 gouge_warnings(gouge-config-tests)
 
 # Labels "unit" (so the sanitizer run takes them) and "config". They are set on the directory:

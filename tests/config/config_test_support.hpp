@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temporary_directory.hpp"
+
 #include "config/config.hpp"
 
 namespace gouge::config::testing {
@@ -28,32 +30,9 @@ inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// A fresh directory for one test, removed with it.
-class TemporaryDirectory {
- public:
-  TemporaryDirectory() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            (std::string("gouge-config-") + test->test_suite_name() + "-" + test->name());
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
-  std::filesystem::path write(const std::string& name, const std::string& content) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << content;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
+// A fresh directory for one test, removed with it (tests/common).
+struct TemporaryDirectory : test::TemporaryDirectory {
+  TemporaryDirectory() : test::TemporaryDirectory("gouge-config-") {}
 };
 
 inline const std::string particle_header = "id,kind,x,y,z,diameter\n";

@@ -5,6 +5,7 @@ add_executable(gouge-sample-tests test_random.cpp test_insertion.cpp test_partic
 target_link_libraries(gouge-sample-tests PRIVATE GTest::gtest_main gouge::sample)
 target_compile_definitions(gouge-sample-tests PRIVATE
   GOUGE_SHEAR8K_CSV="${PROJECT_SOURCE_DIR}/bench/data/shear8k.csv")
+target_include_directories(gouge-sample-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 gouge_warnings(gouge-sample-tests)
 
 # Labels "unit" (so the sanitizer run takes them) and "sample". They are set on the directory:

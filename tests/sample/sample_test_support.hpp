@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temporary_directory.hpp"
+
 #include "sample/grain.hpp"
 
 namespace gouge::sample::testing {
@@ -38,35 +40,9 @@ inline ::testing::AssertionResult same_bits(const Grain& a, const Grain& b) {
   return ::testing::AssertionSuccess();
 }
 
-// A fresh directory for one test, removed with it.
-class TemporaryDirectory {
- public:
-  TemporaryDirectory() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("gouge-sample-") + test->test_suite_name() + "-" + test->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';  // parametrised tests are named Suite/Test/0
-    }
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
-  std::filesystem::path write(const std::string& name, const std::string& content) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << content;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
+// A fresh directory for one test, removed with it (tests/common).
+struct TemporaryDirectory : test::TemporaryDirectory {
+  TemporaryDirectory() : test::TemporaryDirectory("gouge-sample-") {}
 };
 
 }  // namespace gouge::sample::testing
