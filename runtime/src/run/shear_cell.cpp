@@ -156,10 +156,13 @@ void populate_shear_cell(Simulation& simulation, const Config& config,
     add_generated_plate(simulation, config, bottom_plate, lowest - plate_radius - plate_gap);
     add_generated_plate(simulation, config, top_plate, highest + plate_radius + plate_gap);
   }
-  // Backing walls in the plane of each plate's sphere centres. A grain cannot
-  // reach them (one of 90 µm rests at least 56 µm above that plane in the
-  // plate's pockets), but a small fragment could slip through the gaps of the
-  // corrugation (about 31 µm wide) and out of the layer.
+  // With breakage on, backing walls in the plane of each plate's sphere
+  // centres. A grain cannot reach them (one of 90 µm rests at least 56 µm above
+  // that plane in the plate's pockets), but a small fragment could slip
+  // through the gaps of the corrugation (about 31 µm wide) and out of the
+  // layer. Without breakage they are left out: every wall costs each grain a
+  // test in the gather (measured on shear8k: the two cost about 10% of it).
+  if (!config.breakage.enabled) return;
   const PlatePositions plates = plate_positions(simulation);
   simulation.add_wall(
       {"bottom_backing", {0.0, 1.0, 0.0}, plates.bottom, {0.0, 0.0, 0.0}, wall_material});
@@ -168,6 +171,7 @@ void populate_shear_cell(Simulation& simulation, const Config& config,
 }
 
 void follow_top_plate(Simulation& simulation) {
+  if (simulation.walls().size() <= static_cast<std::size_t>(top_backing_wall)) return;
   simulation.walls()[top_backing_wall].offset = -plate_positions(simulation).top;
 }
 

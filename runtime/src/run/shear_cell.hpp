@@ -28,7 +28,7 @@ enum Material : int {
 };
 // Rigid-group indices.
 inline constexpr int bottom_plate = 0, top_plate = 1;
-// Wall indices: the side walls, then the backing walls behind the plates.
+// Wall indices: the side walls, then (with breakage on) the backing walls behind the plates.
 inline constexpr int bottom_backing_wall = 2, top_backing_wall = 3;
 
 // Per-particle fields the runtime keeps beside the kernel's (they move with the
@@ -60,8 +60,9 @@ std::unique_ptr<Simulation> make_simulation(const config::Config& config, Phase 
 void populate_shear_cell(Simulation& simulation, const config::Config& config,
                          std::span<const sample::Grain> grains);
 
-// Moves the top plate's backing wall to the plane of its sphere centres (the
-// driver calls it between chunks of steps; the plate moves nanometres in one).
+// Moves the top plate's backing wall, if there is one, to the plane of its
+// sphere centres (the driver calls it between chunks of steps; the plate moves
+// nanometres in one).
 void follow_top_plate(Simulation& simulation);
 
 // The y of the two plates' sphere centres, m (read from a member of each).
