@@ -57,10 +57,6 @@ struct PendingFragment {
   double generation = 0.0;
 };
 
-double minimum_image(double dx, double period) {
-  return period > 0.0 ? dx - period * std::round(dx / period) : dx;
-}
-
 // What the elastic energy of a neighbourhood needs beyond positions and radii:
 // each entry's material and, for the pairs the kernel holds, their springs.
 struct EnergyContext {

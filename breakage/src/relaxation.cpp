@@ -15,7 +15,7 @@ namespace {
 // x_b − x_a, the minimum image along a periodic x.
 Eigen::Vector3d separation(const Cluster& cluster, std::size_t a, std::size_t b) {
   Eigen::Vector3d d = cluster.position[b] - cluster.position[a];
-  if (cluster.period_x > 0.0) d.x() -= cluster.period_x * std::round(d.x() / cluster.period_x);
+  d.x() = minimum_image(d.x(), cluster.period_x);
   return d;
 }
 
@@ -203,12 +203,6 @@ double hertz_terms(const Cluster& cluster,
 }
 
 }  // namespace
-
-double hertz_energy(const Cluster& cluster) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  list_pairs(cluster, 0.0, pairs);
-  return hertz_terms(cluster, pairs, nullptr, nullptr);
-}
 
 std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t iterations) {
   const std::size_t n = cluster.position.size();

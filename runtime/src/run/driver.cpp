@@ -227,9 +227,10 @@ void Run::enter(Phase phase) {
   if (phase != Phase::finished) enter_phase(*simulation_, config_, phase);
   if (progress_) progress_->finish();
   const RigidGroup& top = simulation_->groups()[top_plate];
+  const PlatePositions plates = plate_positions(*simulation_);
   fmt::print(log_, "step {}: {} begins; the top plate carries {:.3f} MPa, plates {:.4f} mm apart\n",
              step, phase_name(phase), top.contact_force.y() / plate_area(config_) * 1e-6,
-             (plate_positions(*simulation_).top - plate_positions(*simulation_).bottom) * 1e3);
+             (plates.top - plates.bottom) * 1e3);
 }
 
 void Run::advance(std::int64_t steps) {
@@ -371,10 +372,7 @@ int Run::execute() {
                  request_.directory.string());
     start_fresh();
   }
-  const ParticleStore& particles = simulation_->particles();
-  std::int64_t grains = 0;
-  for (std::size_t p = 0; p < particles.size(); ++p)
-    grains += particles.group[p] < 0 ? 1 : 0;
+  const std::int64_t grains = grain_count(*simulation_);
   limits_.width = config_.sample.width;
   limits_.initial_thickness = state_.initial_thickness;
   fmt::print(log_, "gouge run: {} grains, {} threads, force kernel {}, output {}\n", grains,

@@ -22,9 +22,7 @@ ContactStatistics contact_statistics(const Simulation& simulation) {
     grain_ends += (particles.group[contact.first] < 0 ? 1 : 0) +
                   (particles.group[contact.second] < 0 ? 1 : 0);
   });
-  std::int64_t grains = 0;
-  for (std::size_t p = 0; p < particles.size(); ++p)
-    grains += particles.group[p] < 0 ? 1 : 0;
+  const std::int64_t grains = grain_count(simulation);
   if (grains > 0)
     statistics.coordination = static_cast<double>(grain_ends) / static_cast<double>(grains);
   if (statistics.contacts > 0) {
@@ -51,9 +49,7 @@ SeriesSample sample_series(const Simulation& simulation, const SeriesContext& co
   sample.kinetic_energy = sample.budget.kinetic;
   sample.elastic_energy = sample.budget.elastic;
   sample.contacts = contact_statistics(simulation);
-  const ParticleStore& particles = simulation.particles();
-  for (std::size_t p = 0; p < particles.size(); ++p)
-    sample.grains += particles.group[p] < 0 ? 1 : 0;
+  sample.grains = grain_count(simulation);
   sample.broken = context.broken;
   sample.breakage_dissipation = context.breakage_dissipation;
   sample.time_step = simulation.settings().time_step;

@@ -191,6 +191,14 @@ PlatePositions plate_positions(const Simulation& simulation) {
   return plates;
 }
 
+std::int64_t grain_count(const Simulation& simulation) {
+  const ParticleStore& particles = simulation.particles();
+  std::int64_t grains = 0;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    grains += particles.group[p] < 0 ? 1 : 0;
+  return grains;
+}
+
 double plate_area(const Config& config) {
   return config.sample.length * config.sample.width;
 }

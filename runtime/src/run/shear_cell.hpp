@@ -71,6 +71,9 @@ struct PlatePositions {
 };
 PlatePositions plate_positions(const Simulation& simulation);
 
+// Free particles: grains and fragments (the plates' spheres excluded).
+std::int64_t grain_count(const Simulation& simulation);
+
 // The area the normal stress acts on: length × width, m².
 double plate_area(const config::Config& config);
 

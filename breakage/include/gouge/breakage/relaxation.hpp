@@ -23,6 +23,7 @@
 // relaxed state if it holds less elastic energy than the parent's
 // neighbourhood did, and gives the break up otherwise.
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -30,6 +31,11 @@
 #include <Eigen/Core>
 
 namespace gouge::breakage {
+
+// dx folded onto the minimum image of a period (0: not periodic), m.
+inline double minimum_image(double dx, double period) {
+  return period > 0.0 ? dx - period * std::round(dx / period) : dx;
+}
 
 // A planar wall: n·x ≥ offset + r keeps a sphere of radius r off it.
 struct RelaxationWall {
@@ -76,9 +82,6 @@ OverlapRecord overlaps_before(const Cluster& cluster);
 // over many contacts instead of leaving it on a few.
 RelaxationResult relax_overlaps(Cluster& cluster, const OverlapRecord& before,
                                 const RelaxationSettings& settings, std::mt19937_64& random);
-
-// Hertz energy of the contacts with a movable entry, U = 8/15 E* √R* δ^{5/2}, J.
-double hertz_energy(const Cluster& cluster);
 
 // Moves the movable entries down the Hertz energy: Jacobi-preconditioned
 // steps x_a += β F_a / K_a (F_a the Hertz force on a, K_a the sum of its
