@@ -25,6 +25,8 @@ find_package(xsimd REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 if(GOUGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -37,6 +39,8 @@ endif()
 add_subdirectory(kernel)
 add_subdirectory(breakage)
 add_subdirectory(runtime)
+add_subdirectory(tools/analysis)
+add_subdirectory(jobs)
 
 add_subdirectory(bench)
 

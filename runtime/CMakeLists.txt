@@ -11,6 +11,7 @@ install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # arrays and knows nothing of the kernel, so the analysis tools can link it
 # too. HDF5 stays private: the public headers do not include hdf5.h.
 add_library(gouge_output STATIC
+  src/output/analysis_file.cpp
   src/output/atomic_replace.cpp
   src/output/checkpoint.cpp
   src/output/hdf5_support.cpp
@@ -65,4 +66,4 @@ target_include_directories(gouge_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gouge_run PUBLIC gouge::kernel gouge::breakage gouge::config gouge::output
                                        gouge::sample fmt::fmt)
 gouge_warnings(gouge_run)
-target_link_libraries(gouge PRIVATE gouge_run)
+target_link_libraries(gouge PRIVATE gouge_run gouge_analysis gouge_jobs)

@@ -6,6 +6,8 @@
 
 #include "commands.hpp"
 #include "config/command.hpp"
+#include "gouge/analysis/command.hpp"
+#include "gouge/jobs/command.hpp"
 #include "run/command.hpp"
 
 int main(int argc, char** argv) {
@@ -50,12 +52,25 @@ int main(int argc, char** argv) {
   run_command->add_flag("--resume", run.resume,
                         "Continue the run in RUN_DIR from its last checkpoint (or start it)");
 
+  run.analyze = [](const std::filesystem::path& directory, bool plots) {
+    gouge::analysis::analyze_after_run(directory, plots);
+  };
+
+  gouge::analysis::AnalyzeOptions analyze;
+  CLI::App* analyze_command = gouge::analysis::add_analyze_command(app, analyze);
+
+  gouge::jobs::SweepOptions sweep;
+  const gouge::jobs::SweepCommands sweep_commands = gouge::jobs::add_sweep_command(app, sweep);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo_command->parsed()) return gouge::cli::run_demo(demo);
     if (info_command->parsed()) return gouge::cli::print_info();
     if (config_command->parsed()) return gouge::config::run_config_command(config);
     if (run_command->parsed()) return gouge::run::run_command(run);
+    if (analyze_command->parsed()) return gouge::analysis::run_analyze_command(analyze);
+    if (sweep_commands.status->parsed()) return gouge::jobs::run_sweep_status_command(sweep);
+    if (sweep_commands.sweep->parsed()) return gouge::jobs::run_sweep_command(sweep);
   } catch (const std::exception& error) {
     std::cerr << "gouge: " << error.what() << "\n";
     return 1;

@@ -103,6 +103,25 @@ struct BreakageConfig {
   bool operator==(const BreakageConfig&) const = default;
 };
 
+// What `gouge analyze` does with the run (tools/analysis/README.md); none of it changes the
+// trajectory, so all of it may change on resume.
+struct AnalysisConfig {
+  bool after_run = true;           // analyse the run when it ends
+  bool plots = false;              // and draw the plots (matplotlib)
+  double window_start = 0.0;       // s of shearing
+  double window_end = 0.0;         // s of shearing
+  double threshold = 0.0;          // friction drop a slip must exceed
+  double major_threshold = 0.0;    // the second threshold counted (paper Fig. 7b)
+  std::int64_t merge_steps = 0;    // drops this close are one slip event
+  double reversal = 0.0;           // noise tolerance of the friction extrema
+  double microslip_min = 0.0;      // smallest drop counted as a microslip
+  double type_onset_window = 0.0;  // s, breakage–slip types 1 and 2
+  double type_after_window = 0.0;  // s, breakage–slip type 3
+  double psd_fit_min = 0.0;        // m; 0: the smallest diameter present
+  double psd_fit_max = 0.0;        // m; 0: sample.diameter_min
+  bool operator==(const AnalysisConfig&) const = default;
+};
+
 struct Config {
   RunConfig run;
   SampleConfig sample;
@@ -111,6 +130,7 @@ struct Config {
   LoadingConfig loading;
   IntegrationConfig integration;
   BreakageConfig breakage;
+  AnalysisConfig analysis;
   bool operator==(const Config&) const = default;
 };
 

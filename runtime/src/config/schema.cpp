@@ -28,6 +28,7 @@ auto& field(Config& config) {
 constexpr Range positive{0.0, inf, true, true};
 constexpr Range non_negative{0.0, inf, false, true};
 constexpr Range at_least_one{1.0, inf, false, true};
+constexpr Range unit_interval{0.0, 1.0, true, true};
 
 Key make(std::string_view section, std::string_view name, Field field) {
   Key key;
@@ -111,7 +112,7 @@ Key choice(std::string_view section, std::string_view name, TextField string,
 constexpr std::array<std::string_view, 1> distributions{"uniform"};
 constexpr std::array<std::string_view, 2> servos{"newtonian", "proportional"};
 
-constexpr std::array<Section, 7> section_table{{
+constexpr std::array<Section, 8> section_table{{
     {"run", "How long the run lasts, its seed and threads, and what it writes."},
     {"sample",
      "The grains and the box. Axes: x is the shear direction (periodic), y the layer normal "
@@ -127,6 +128,9 @@ constexpr std::array<Section, 7> section_table{{
     {"breakage",
      "Grain fragmentation: every check_every steps, grains whose octahedral shear stress has "
      "reached their Weibull strength split into four fragments of equal mass."},
+    {"analysis",
+     "What `gouge analyze` computes (slip events, breakage-slip types, size and force "
+     "distributions); times are seconds of shearing. It never changes the run."},
 }};
 
 using C = Config;
@@ -366,6 +370,52 @@ const std::vector<Key>& key_table() {
               {"1000", "1000"},
               "Most iterations of the overlap relaxation after a break (the energy descent after "
               "it gets a third as many)."),
+
+      // [analysis]
+      boolean("analysis", "after_run", field<&C::analysis, &AnalysisConfig::after_run>,
+              {"true", "true"}, "Analyse the run when it ends, as `gouge analyze RUN_DIR` does."),
+      boolean("analysis", "plots", field<&C::analysis, &AnalysisConfig::plots>, {"false", "false"},
+              "Draw the analysis plots into RUN_DIR/plots as well (Python with matplotlib)."),
+      quantity("analysis", "window_start", field<&C::analysis, &AnalysisConfig::window_start>,
+               Dimension::time, "s", non_negative, {"0.005 s", "0.2 s"},
+               "Start of the analysis window, seconds of shearing (the paper: 0.2 s, after the "
+               "first burst of breakage)."),
+      quantity("analysis", "window_end", field<&C::analysis, &AnalysisConfig::window_end>,
+               Dimension::time, "s", positive, {"0.02 s", "0.75 s"},
+               "End of the analysis window, seconds of shearing; the run must reach it."),
+      number("analysis", "threshold", field<&C::analysis, &AnalysisConfig::threshold>,
+             unit_interval, {"0.01", "0.01"},
+             "A slip is a friction drop larger than this (paper: 0.01)."),
+      number("analysis", "major_threshold", field<&C::analysis, &AnalysisConfig::major_threshold>,
+             unit_interval, {"0.06", "0.06"},
+             "The second, larger threshold counted (paper Fig. 7b: 0.06)."),
+      integer("analysis", "merge_steps", field<&C::analysis, &AnalysisConfig::merge_steps>,
+              non_negative, {"50000", "50000"},
+              "Slip drops closer than this many steps are one slip event, whose drop is the "
+              "largest fall inside it (paper: 50 000)."),
+      number("analysis", "reversal", field<&C::analysis, &AnalysisConfig::reversal>, non_negative,
+             {"0", "0"},
+             "Noise tolerance of the friction extrema: a rise of at most this inside a fall does "
+             "not end the drop. 0: every falling stretch is a drop (the paper's definition)."),
+      number("analysis", "microslip_min", field<&C::analysis, &AnalysisConfig::microslip_min>,
+             unit_interval, {"0.002", "0.002"},
+             "Smallest friction drop counted as a microslip (breakage-slip type 1)."),
+      quantity("analysis", "type_onset_window",
+               field<&C::analysis, &AnalysisConfig::type_onset_window>, Dimension::time, "s",
+               non_negative, {"1e-4 s", "1e-4 s"},
+               "A breakage within this of a slip's start triggers it (type 2), within this of a "
+               "microslip's start triggers that (type 1)."),
+      quantity("analysis", "type_after_window",
+               field<&C::analysis, &AnalysisConfig::type_after_window>, Dimension::time, "s",
+               non_negative, {"5e-4 s", "5e-4 s"},
+               "A breakage later in a slip or up to this after its end follows it (type 3)."),
+      quantity("analysis", "psd_fit_min", field<&C::analysis, &AnalysisConfig::psd_fit_min>,
+               Dimension::length, "um", non_negative, {"0 um", "0 um"},
+               "Lower end of the fractal-dimension fit; 0: the smallest diameter present."),
+      quantity("analysis", "psd_fit_max", field<&C::analysis, &AnalysisConfig::psd_fit_max>,
+               Dimension::length, "um", non_negative, {"0 um", "0 um"},
+               "Upper end of the fractal-dimension fit; 0: sample.diameter_min (the fragment "
+               "range)."),
   };
   return table;
 }

@@ -323,6 +323,27 @@ std::vector<std::string> validation_errors(const Config& config) {
                     value_of(config, "breakage.start_time"), value_of(config, "run.duration")));
   }
 
+  const AnalysisConfig& analysis = config.analysis;
+  if (fine({"analysis.window_start", "analysis.window_end"}) &&
+      analysis.window_start >= analysis.window_end) {
+    errors.push_back(fmt::format("{} is not before {}; allowed: window_start < window_end",
+                                 value_of(config, "analysis.window_start"),
+                                 value_of(config, "analysis.window_end")));
+  }
+  if (fine({"analysis.microslip_min", "analysis.threshold"}) &&
+      analysis.microslip_min > analysis.threshold) {
+    errors.push_back(fmt::format("{} is above {}; allowed: microslip_min <= threshold",
+                                 value_of(config, "analysis.microslip_min"),
+                                 value_of(config, "analysis.threshold")));
+  }
+  if (fine({"analysis.psd_fit_min", "analysis.psd_fit_max"}) && analysis.psd_fit_max > 0.0 &&
+      analysis.psd_fit_min >= analysis.psd_fit_max) {
+    errors.push_back(fmt::format(
+        "{} is not below {}; allowed: psd_fit_min < psd_fit_max, or "
+        "psd_fit_max = 0 (automatic)",
+        value_of(config, "analysis.psd_fit_min"), value_of(config, "analysis.psd_fit_max")));
+  }
+
   if (!sample.particle_file.empty()) {
     const std::string problem = particle_file_problem(sample.particle_file);
     if (!problem.empty())

@@ -53,7 +53,8 @@ Config resumed_config(const std::filesystem::path& stored_path, const Config& re
     const std::string name = key.full_name();
     const std::string was = config::value_text(stored, name);
     const std::string now = config::value_text(requested, name);
-    if (resumable_keys.contains(name)) {
+    // The [analysis] keys say what is done with the output, never what is computed.
+    if (resumable_keys.contains(name) || key.section == "analysis") {
       if (compare) config::set_value(stored, name, now);
       continue;
     }
@@ -62,7 +63,8 @@ Config resumed_config(const std::filesystem::path& stored_path, const Config& re
           "{} = {} differs from {} in {}, the run being resumed; allowed: the same value (only {} "
           "may change on resume)",
           name, now, was, stored_path.string(),
-          "run.threads, run.output_directory, run.duration, run.steps, run.checkpoint_every"));
+          "run.threads, run.output_directory, run.duration, run.steps, run.checkpoint_every and "
+          "the analysis keys"));
     }
   }
   if (!problems.empty()) throw ConfigError(problems);
@@ -94,7 +96,10 @@ int run_command(const RunCommandOptions& options) {
       if (!options.resume) config::check_output_directory(directory);
       request.config = requested;
     }
-    return run_shear_cell(request);
+    const int code = run_shear_cell(request);
+    if (code == 0 && request.config.analysis.after_run && options.analyze)
+      options.analyze(directory, request.config.analysis.plots);
+    return code;
   } catch (const ConfigError& error) {
     for (const std::string& message : error.messages())
       std::cerr << "gouge: " << message << "\n";

@@ -1,6 +1,8 @@
 #pragma once
 // `gouge run [CONFIG.toml] [--set section.key=value]... [-o RUN_DIR] [--threads N] [--resume]`
 
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +16,9 @@ struct RunCommandOptions {
   std::optional<std::string> output_directory;  // -o, replaces run.output_directory
   int threads = 0;                              // --threads, replaces run.threads when > 0
   bool resume = false;
+  // Called when the run has finished (exit 0) and analysis.after_run is set: the analysis
+  // (`gouge analyze`), which lives above the runtime and so is handed in by the gouge command.
+  std::function<void(const std::filesystem::path& run_directory, bool plots)> analyze;
 };
 
 // Loads and checks everything, then runs; returns the exit code (driver.hpp).
