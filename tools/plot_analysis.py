@@ -30,7 +30,6 @@ python3 comes first on PATH).
 """
 import argparse
 import pathlib
-import sys
 
 import h5py
 import matplotlib
@@ -38,14 +37,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import ticker  # noqa: E402
 from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
 from matplotlib.colors import LogNorm, Normalize  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
+from plot_common import attribute, fail, first_line, note, plain_log_ticks, save  # noqa: E402
+
 SHEARING = 2
 PLATE = 2  # material of the plate spheres
-DPI = 150
 # Fragmentation event types (tools/analysis/include/gouge/analysis/breakage_slip.hpp).
 TYPES = {
     0: ("0: no slip follows", "tab:gray"),
@@ -58,15 +57,6 @@ TYPES = {
 class InputError(Exception):
     """A missing or unreadable input file: exit code 2."""
 
-
-def fail(message: str) -> None:
-    print(f"plot_analysis: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def first_line(error: Exception) -> str:
-    lines = str(error).strip().splitlines()
-    return lines[0] if lines else type(error).__name__
 
 
 # --- reading ---------------------------------------------------------------------------------
@@ -81,15 +71,6 @@ def values(group, name: str, dtype=float) -> np.ndarray:
         return np.zeros(0, dtype=dtype)
     return np.asarray(data[()], dtype=dtype)
 
-
-def attribute(group, name: str, default=np.nan) -> float:
-    if group is None or name not in group.attrs:
-        return default
-    value = group.attrs[name]
-    try:
-        return float(np.asarray(value).reshape(-1)[0])
-    except (TypeError, ValueError, IndexError):
-        return default
 
 
 def read_events(analysis, name: str, threshold_default: float) -> dict:
@@ -176,18 +157,6 @@ def read_analysis(path: pathlib.Path) -> dict:
 # --- helpers ---------------------------------------------------------------------------------
 
 
-def save(figure, directory: pathlib.Path, name: str) -> None:
-    for suffix, options in ((".png", {"dpi": DPI}), (".svg", {})):
-        path = directory / f"{name}{suffix}"
-        figure.savefig(path, **options)
-        print(f"plot_analysis: wrote {path}")
-    plt.close(figure)
-
-
-def note(axis, text: str) -> None:
-    axis.text(0.5, 0.5, text, transform=axis.transAxes, ha="center", va="center", fontsize=10,
-              color="0.3", bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7"})
-
 
 def time_text(time: float, span: float) -> str:
     """A shear time with as many decimals as the run's length calls for (0.0034 s, 0.25 s)."""
@@ -210,17 +179,6 @@ def shearing_rows(series: dict, shear_start: float) -> dict:
     s["shear_time"] = s["time"] - shear_start
     return s
 
-
-def plain_log_ticks(axis, which: str = "x") -> None:
-    """Tick labels 20, 50, 100 rather than 2×10¹ on a log axis spanning under ~2.5 decades."""
-    target = axis.xaxis if which == "x" else axis.yaxis
-    low, high = (axis.get_xlim() if which == "x" else axis.get_ylim())
-    if not (low > 0 and high > low) or np.log10(high / low) > 2.5:
-        return
-    subs = (1.0, 2.0, 5.0) if np.log10(high / low) > 1.0 else (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)
-    target.set_major_locator(ticker.LogLocator(subs=subs))
-    target.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:g}"))
-    target.set_minor_formatter(ticker.NullFormatter())
 
 
 def cumulative_rows(matrix: np.ndarray, columns: int) -> np.ndarray:

@@ -46,7 +46,8 @@ from matplotlib import ticker  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
-DPI = 150
+from plot_common import attribute, fail, first_line, note, plain_log_ticks, save  # noqa: E402
+
 STRENGTH_AXIS = "breakage.critical_strength"
 BLUE, RED = "tab:blue", "tab:red"
 LINESTYLES = ("-", "--", ":", "-.")
@@ -61,18 +62,10 @@ class InputError(Exception):
     """A missing or unreadable input file: exit code 2."""
 
 
-def fail(message: str) -> None:
-    print(f"plot_sweep: {message}", file=sys.stderr)
-    sys.exit(2)
-
 
 def warn(message: str) -> None:
     print(f"plot_sweep: warning: {message}", file=sys.stderr)
 
-
-def first_line(error: Exception) -> str:
-    lines = str(error).strip().splitlines()
-    return lines[0] if lines else type(error).__name__
 
 
 # --- reading ---------------------------------------------------------------------------------
@@ -154,14 +147,6 @@ def dataset(group, name: str) -> np.ndarray:
         return np.zeros(0)
     return np.asarray(data[()], dtype=float).reshape(-1)
 
-
-def attribute(group, name: str) -> float:
-    if group is None or name not in group.attrs:
-        return math.nan
-    try:
-        return float(np.asarray(group.attrs[name]).reshape(-1)[0])
-    except (TypeError, ValueError, IndexError):
-        return math.nan
 
 
 def read_analysis(path: pathlib.Path):
@@ -267,30 +252,6 @@ class Sweep:
 
 # --- helpers ---------------------------------------------------------------------------------
 
-
-def save(figure, directory: pathlib.Path, name: str) -> None:
-    for suffix, options in ((".png", {"dpi": DPI}), (".svg", {})):
-        path = directory / f"{name}{suffix}"
-        figure.savefig(path, **options)
-        print(f"plot_sweep: wrote {path}")
-    plt.close(figure)
-
-
-def note(axis, text: str) -> None:
-    axis.text(0.5, 0.5, text, transform=axis.transAxes, ha="center", va="center", fontsize=10,
-              color="0.3", bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7"})
-
-
-def plain_log_ticks(axis, which: str = "y") -> None:
-    """Tick labels 1, 2, 5, 10 rather than 10⁰ on a log axis spanning under ~2.5 decades."""
-    target = axis.xaxis if which == "x" else axis.yaxis
-    low, high = axis.get_xlim() if which == "x" else axis.get_ylim()
-    if not (low > 0 and high > low) or np.log10(high / low) > 2.5:
-        return
-    subs = (1.0, 2.0, 5.0) if np.log10(high / low) > 1.0 else (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)
-    target.set_major_locator(ticker.LogLocator(subs=subs))
-    target.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:g}"))
-    target.set_minor_formatter(ticker.NullFormatter())
 
 
 def strength_axis(axis, sweep: Sweep, label: bool = True) -> None:

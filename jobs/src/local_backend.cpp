@@ -15,16 +15,13 @@
 
 #include <fmt/format.h>
 
+#include "stop_signals.hpp"
+
 extern char** environ;
 
 namespace gouge::jobs {
 
 namespace {
-
-volatile sig_atomic_t received_signal = 0;
-void on_signal(int signal) {
-  received_signal = signal;
-}
 
 // gouge run's exit codes for SIGINT and SIGTERM (128 + signal): it checkpointed and stopped.
 bool interrupted(int code) {
@@ -89,21 +86,14 @@ int run_local(const std::filesystem::path& sweep_directory, Manifest& manifest,
                            threads == 1 ? "" : "s")
             << std::flush;
 
-  struct sigaction action {};
-  action.sa_handler = on_signal;  // no SA_RESTART: waitpid returns at once with EINTR
-  sigemptyset(&action.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
-  received_signal = 0;
+  const detail::StopSignals stop;
 
   std::map<pid_t, Child> running;
   std::map<std::size_t, int> attempts_now;  // starts in this invocation
   std::size_t next = 0;
   bool forwarded = false;
   while (true) {
-    while (received_signal == 0 && static_cast<int>(running.size()) < jobs && next < queue.size()) {
+    while (stop.received() == 0 && static_cast<int>(running.size()) < jobs && next < queue.size()) {
       const std::size_t k = queue[next++];
       RunRecord& record = manifest.runs[k];
       const pid_t pid = spawn_run(sweep_directory, record, settings, threads);
@@ -118,9 +108,9 @@ int run_local(const std::filesystem::path& sweep_directory, Manifest& manifest,
                 << std::flush;
     }
     if (running.empty()) break;
-    if (received_signal != 0 && !forwarded) {
+    if (stop.received() != 0 && !forwarded) {
       for (const auto& [pid, child] : running)
-        kill(pid, received_signal);
+        kill(pid, stop.received());
       forwarded = true;
       std::cout << "gouge sweep: stopping: the runs checkpoint and stop\n" << std::flush;
     }
@@ -144,9 +134,9 @@ int run_local(const std::filesystem::path& sweep_directory, Manifest& manifest,
     if (code == 0) {
       record.state = RunState::done;
       record.log_tail.clear();
-    } else if (interrupted(code) && received_signal != 0) {
+    } else if (interrupted(code) && stop.received() != 0) {
       record.state = RunState::pending;  // resumes from its checkpoint next time
-    } else if (attempts_now[child.run] < 2 && received_signal == 0) {
+    } else if (attempts_now[child.run] < 2 && stop.received() == 0) {
       record.state = RunState::pending;
       queue.push_back(child.run);  // once more, from its checkpoint
       std::cout << fmt::format("  failed   {} (exit {}); starting it once more\n", record.name,
@@ -167,9 +157,7 @@ int run_local(const std::filesystem::path& sweep_directory, Manifest& manifest,
     std::cout << std::flush;
     write_manifest(sweep_directory, manifest);
   }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
-  return received_signal;
+  return stop.received();
 }
 
 }  // namespace gouge::jobs

@@ -14,15 +14,11 @@
 #include <fmt/format.h>
 
 #include "output/atomic_replace.hpp"
+#include "stop_signals.hpp"
 
 namespace gouge::jobs {
 
 namespace {
-
-volatile sig_atomic_t received_signal = 0;
-void on_signal(int signal) {
-  received_signal = signal;
-}
 
 // Runs a shell command, returning its standard output; throws when it fails.
 std::string capture(const std::string& command) {
@@ -156,14 +152,7 @@ exit "$code"
 
 int run_slurm(const std::filesystem::path& sweep_directory, const Sweep& sweep, Manifest& manifest,
               const SlurmRunSettings& settings) {
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
-  received_signal = 0;
+  const detail::StopSignals stop;
 
   if (job_alive(manifest.slurm_job)) {
     std::cout << fmt::format("gouge sweep: following array job {}, submitted earlier\n",
@@ -207,7 +196,7 @@ int run_slurm(const std::filesystem::path& sweep_directory, const Sweep& sweep, 
 
   const auto start = std::chrono::steady_clock::now();
   std::size_t reported = 0;
-  while (received_signal == 0 && job_alive(manifest.slurm_job)) {
+  while (stop.received() == 0 && job_alive(manifest.slurm_job)) {
     const std::size_t known = collect(sweep_directory, manifest, /*final=*/false);
     if (known > 0) write_manifest(sweep_directory, manifest);
     std::size_t done = 0;
@@ -223,7 +212,7 @@ int run_slurm(const std::filesystem::path& sweep_directory, const Sweep& sweep, 
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(settings.poll_seconds));
   }
-  const int signal = received_signal;
+  const int signal = stop.received();
   if (signal == 0) {
     collect(sweep_directory, manifest, /*final=*/true);
     std::size_t done = 0;
@@ -236,8 +225,6 @@ int run_slurm(const std::filesystem::path& sweep_directory, const Sweep& sweep, 
         "gouge sweep: stopped following; array job {} goes on (squeue -j {})\n", manifest.slurm_job,
         manifest.slurm_job);
   write_manifest(sweep_directory, manifest);
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   return signal;
 }
 

@@ -5,27 +5,23 @@
 // recomputed here from the run's series; bad input is refused with exit code 2, one message on
 // stderr and nothing written.
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "output/run_file.hpp"
 #include "temporary_directory.hpp"
 
@@ -50,59 +46,11 @@ constexpr std::int64_t default_merge_steps = 50000;
 // ---------------------------------------------------------------------------------------------
 // Child processes.
 
-struct CommandResult {
-  int exit_code = -1;  // the child's exit status, or -1 when a signal ended it
-  int signal = 0;      // the signal that ended it, or 0
-  std::string standard_output, standard_error;
-  double seconds = 0.0;  // wall-clock time
-};
-
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Runs `gouge arguments...` with stdout and stderr to files of their own, logs/NAME.stdout and
 // logs/NAME.stderr: never inside a run directory, where the refusal tests look for new files.
 CommandResult gouge(const std::vector<std::string>& arguments, const fs::path& logs,
                     const std::string& name) {
-  fs::create_directories(logs);
-  const fs::path output_log = logs / (name + ".stdout");
-  const fs::path error_log = logs / (name + ".stderr");
-  std::cout.flush();
-  std::cerr.flush();
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int output = open(output_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int error = open(error_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(output, 1);
-    dup2(error, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(gouge_executable.c_str()));
-    for (const std::string& argument : arguments)
-      argv.push_back(const_cast<char*>(argument.c_str()));
-    argv.push_back(nullptr);
-    execv(gouge_executable.c_str(), argv.data());
-    _exit(127);
-  }
-  CommandResult result;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
-  result.standard_output = read_bytes(output_log);
-  result.standard_error = read_bytes(error_log);
-  return result;
-}
-
-std::string describe(const CommandResult& result) {
-  return "exit code " + std::to_string(result.exit_code) + ", signal " +
-         std::to_string(result.signal) + "\n--- stdout:\n" + result.standard_output +
-         "--- stderr:\n" + result.standard_error;
+  return run_child(gouge_executable, arguments, ChildLogs::separate(logs, name));
 }
 
 // Every file under `directory` (relative path) with its contents; empty when it does not exist.

@@ -6,9 +6,7 @@
 // uninterrupted one; a run that fails at run time is retried once while the others finish; bad
 // sweeps are refused with exit code 2 before any run starts.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +26,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "output/run_file.hpp"
 #include "temporary_directory.hpp"
 
@@ -75,103 +74,14 @@ const std::string strength_names[2] = {"000-criticalstrength=25MPa", "001-critic
 // ---------------------------------------------------------------------------------------------
 // Child processes.
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// `gouge` in a process group of its own, so that the `gouge run` grandchildren of a sweep that a
+// test leaves running are killed with it.
+const ChildOptions own_group{.own_process_group = true};
 
-struct CommandResult {
-  int exit_code = -1;  // the child's exit status, or -1 when a signal ended it
-  int signal = 0;      // the signal that ended it, or 0
-  std::string standard_output, standard_error;
-  double seconds = 0.0;  // wall-clock time
-};
-
-std::string describe(const CommandResult& result) {
-  return "exit code " + std::to_string(result.exit_code) + ", signal " +
-         std::to_string(result.signal) + "\n--- stdout:\n" + result.standard_output +
-         "--- stderr:\n" + result.standard_error;
-}
-
-// `gouge arguments...` started in a process group of its own (so that the `gouge run`
-// grandchildren can be cleaned up with it), stdout and stderr to logs/NAME.stdout and
-// logs/NAME.stderr. A process still running when this is destroyed is killed with its group.
-class Gouge {
- public:
-  Gouge(const std::vector<std::string>& arguments, const fs::path& logs, const std::string& name)
-      : output_log_(logs / (name + ".stdout")), error_log_(logs / (name + ".stderr")) {
-    fs::create_directories(logs);
-    std::cout.flush();
-    std::cerr.flush();
-    start_ = std::chrono::steady_clock::now();
-    pid_ = fork();
-    if (pid_ == 0) {
-      setpgid(0, 0);
-      const int output = open(output_log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int error = open(error_log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(output, 1);
-      dup2(error, 2);
-      std::vector<char*> argv;
-      argv.push_back(const_cast<char*>(gouge_executable.c_str()));
-      for (const std::string& argument : arguments)
-        argv.push_back(const_cast<char*>(argument.c_str()));
-      argv.push_back(nullptr);
-      execv(gouge_executable.c_str(), argv.data());
-      _exit(127);
-    }
-    setpgid(pid_, pid_);  // also from here, so that it holds before the child runs
-  }
-  Gouge(const Gouge&) = delete;
-  Gouge& operator=(const Gouge&) = delete;
-  ~Gouge() {
-    if (!finished_) {
-      kill(-pid_, SIGKILL);
-      wait();
-    }
-  }
-  // Sends `number` to the gouge process alone, as `kill PID` does.
-  void signal(int number) const { kill(pid_, number); }
-  bool running() {
-    if (finished_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      finish(status);
-      return false;
-    }
-    return true;
-  }
-  const CommandResult& wait() {
-    if (!finished_) {
-      int status = 0;
-      waitpid(pid_, &status, 0);
-      finish(status);
-    }
-    return result_;
-  }
-
- private:
-  void finish(int status) {
-    finished_ = true;
-    result_.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (WIFEXITED(status)) result_.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) result_.signal = WTERMSIG(status);
-    result_.standard_output = read_bytes(output_log_);
-    result_.standard_error = read_bytes(error_log_);
-  }
-  fs::path output_log_, error_log_;
-  pid_t pid_ = -1;
-  bool finished_ = false;
-  std::chrono::steady_clock::time_point start_;
-  CommandResult result_;
-};
-
+// `gouge arguments...` with stdout and stderr to logs/NAME.stdout and logs/NAME.stderr.
 CommandResult gouge(const std::vector<std::string>& arguments, const fs::path& logs,
                     const std::string& name) {
-  Gouge child(arguments, logs, name);
-  return child.wait();
+  return run_child(gouge_executable, arguments, ChildLogs::separate(logs, name), own_group);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -473,7 +383,8 @@ TEST(SweepResume, AKilledSweepFinishesAndTheResumedRunIsBitwiseTheUninterruptedO
   const std::vector<std::string> command = {
       "sweep", file.string(), "-o", directory.string(), "--jobs", "1"};
   {
-    Gouge sweep(command, scratch.path() / "logs", "killed");
+    ChildProcess sweep(gouge_executable, command,
+                       ChildLogs::separate(scratch.path() / "logs", "killed"), own_group);
     // Until the second run is running, has a checkpoint and is shearing; then a moment more, so
     // that the kill falls after breakage has switched on (0.3 ms of shear, about a second).
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);

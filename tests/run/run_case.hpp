@@ -12,8 +12,9 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
+#include "fresh_directory.hpp"
 #include "output/run_file.hpp"
-#include "process.hpp"
 #include "run/run_state.hpp"
 
 namespace gouge::test {

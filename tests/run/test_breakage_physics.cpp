@@ -16,8 +16,8 @@
 #include <map>
 
 #include "config/config.hpp"
+#include "fresh_directory.hpp"
 #include "output/run_file.hpp"
-#include "process.hpp"
 #include "run/driver.hpp"
 
 namespace gouge::test {

@@ -27,22 +27,23 @@ std::vector<std::string> with_breakage(std::vector<std::string> arguments,
 TEST(BreakageRun, InfiniteCriticalStrengthIsTheRunWithoutBreakage) {
   const std::filesystem::path off = fresh_directory("gouge-breakage-off") / "run";
   const std::filesystem::path unbreakable = fresh_directory("gouge-breakage-inf") / "run";
-  ASSERT_EQ(run_process(gouge_executable, small_run(off, shear_steps, 2), off.string() + ".log")
+  ASSERT_EQ(run_child(gouge_executable, small_run(off, shear_steps, 2),
+                      ChildLogs::combined(off.string() + ".log"))
                 .exit_code,
             0);
-  const ProcessResult result =
-      run_process(gouge_executable, with_breakage(small_run(unbreakable, shear_steps, 1), "inf"),
-                  unbreakable.string() + ".log");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const CommandResult result =
+      run_child(gouge_executable, with_breakage(small_run(unbreakable, shear_steps, 1), "inf"),
+                ChildLogs::combined(unbreakable.string() + ".log"));
+  ASSERT_EQ(result.exit_code, 0) << result.output();
   expect_same_run(off, unbreakable);
 }
 
 TEST(BreakageRun, KilledAndResumedWithBreakageIsBitwiseIdentical) {
   const std::filesystem::path reference = fresh_directory("gouge-breakage-reference") / "run";
-  const ProcessResult first =
-      run_process(gouge_executable, with_breakage(small_run(reference, shear_steps, 1), "10 MPa"),
-                  reference.string() + ".log");
-  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const CommandResult first =
+      run_child(gouge_executable, with_breakage(small_run(reference, shear_steps, 1), "10 MPa"),
+                ChildLogs::combined(reference.string() + ".log"));
+  ASSERT_EQ(first.exit_code, 0) << first.output();
   const output::RunFile file = output::RunFile::open(reference, output::Access::read_only);
   ASSERT_GT(file.read_series("broken").back(), 0.0) << "no grain broke; the test needs some";
   ASSERT_GT(file.breakage_events(), 0u);
@@ -51,7 +52,8 @@ TEST(BreakageRun, KilledAndResumedWithBreakageIsBitwiseIdentical) {
   const std::vector<std::string> arguments =
       with_breakage(small_run(directory, shear_steps, 2), "10 MPa");
   {
-    ChildProcess child(gouge_executable, arguments, directory.string() + ".log");
+    ChildProcess child(gouge_executable, arguments,
+                       ChildLogs::combined(directory.string() + ".log"));
     // Kill it in the shear, after 10 of its checkpoints (every 500 steps).
     ASSERT_TRUE(wait_for_checkpoints(child, directory / "checkpoint.h5", 10))
         << "the run ended before it could be killed";
@@ -60,8 +62,9 @@ TEST(BreakageRun, KilledAndResumedWithBreakageIsBitwiseIdentical) {
   }
   std::vector<std::string> resume = arguments;
   resume.push_back("--resume");
-  const ProcessResult resumed = run_process(gouge_executable, resume, directory.string() + ".log2");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const CommandResult resumed =
+      run_child(gouge_executable, resume, ChildLogs::combined(directory.string() + ".log2"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output();
   expect_same_run(reference, directory);
   const output::RunFile a = output::RunFile::open(reference, output::Access::read_only);
   const output::RunFile b = output::RunFile::open(directory, output::Access::read_only);

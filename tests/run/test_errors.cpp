@@ -13,16 +13,16 @@
 namespace gouge::test {
 namespace {
 
-ProcessResult gouge(const std::vector<std::string>& arguments, const std::string& name) {
-  return run_process(gouge_executable, arguments,
-                     std::filesystem::temp_directory_path() / (name + ".log"));
+CommandResult gouge(const std::vector<std::string>& arguments, const std::string& name) {
+  return run_child(gouge_executable, arguments,
+                   ChildLogs::combined(std::filesystem::temp_directory_path() / (name + ".log")));
 }
 
-void expect_refused(const ProcessResult& result, const std::vector<std::string>& words) {
-  EXPECT_EQ(result.exit_code, 2) << result.output;
+void expect_refused(const CommandResult& result, const std::vector<std::string>& words) {
+  EXPECT_EQ(result.exit_code, 2) << result.output();
   for (const std::string& word : words)
-    EXPECT_NE(result.output.find(word), std::string::npos) << "'" << word << "' in\n"
-                                                           << result.output;
+    EXPECT_NE(result.output().find(word), std::string::npos) << "'" << word << "' in\n"
+                                                             << result.output();
 }
 
 TEST(RunErrors, AnExistingOutputDirectoryNeedsResume) {
@@ -78,8 +78,8 @@ TEST(RunErrors, UnknownKeysAndWrongTypes) {
 TEST(RunErrors, ResumingWithAnotherConfigurationIsRefused) {
   const std::filesystem::path directory = fresh_directory("gouge-errors-resume") / "run";
   std::vector<std::string> arguments = small_run(directory, 200, 2);
-  const ProcessResult first = gouge(arguments, "resume-first");
-  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const CommandResult first = gouge(arguments, "resume-first");
+  ASSERT_EQ(first.exit_code, 0) << first.output();
   arguments.insert(arguments.end() - 2, {"--set", "material.grain_friction=0.3", "--resume"});
   expect_refused(gouge(arguments, "resume-second"), {"material.grain_friction", "0.3", "0.5"});
 }
@@ -90,13 +90,13 @@ TEST(RunErrors, OverlappingGrainsInAParticleFileStopTheRunNamingThem) {
   std::ofstream(directory / "overlap.csv")
       << "id,x,y,z,diameter\n7,5e-4,3e-4,4e-4,1e-4\n8,5.5e-4,3e-4,4e-4,1e-4\n"
       << "9,1e-3,3e-4,4e-4,1e-4\n";
-  const ProcessResult result =
+  const CommandResult result =
       gouge({"run", "--set", "sample.particle_file=" + (directory / "overlap.csv").string(), "-o",
              (directory / "run").string()},
             "overlap");
-  EXPECT_EQ(result.exit_code, 3) << result.output;
+  EXPECT_EQ(result.exit_code, 3) << result.output();
   for (const std::string word : {"id 7", "id 8", "step 0", "overlap", "likely cause"})
-    EXPECT_NE(result.output.find(word), std::string::npos) << word << " in\n" << result.output;
+    EXPECT_NE(result.output().find(word), std::string::npos) << word << " in\n" << result.output();
   EXPECT_FALSE(std::filesystem::exists(directory / "run"));
 }
 
@@ -106,11 +106,11 @@ TEST(RunErrors, ABlowUpDuringTheRunKeepsTheLastGoodCheckpoint) {
   const std::filesystem::path directory = fresh_directory("gouge-errors-blowup") / "run";
   std::vector<std::string> arguments = small_run(directory, 2000, 2);
   arguments.insert(arguments.end() - 2, {"--set", "loading.shear_velocity=2000 m/s"});
-  const ProcessResult result = gouge(arguments, "blowup");
-  EXPECT_EQ(result.exit_code, 3) << result.output;
+  const CommandResult result = gouge(arguments, "blowup");
+  EXPECT_EQ(result.exit_code, 3) << result.output();
   for (const std::string word :
        {"step", "particles id", "overlap", "likely cause", "shear_velocity"})
-    EXPECT_NE(result.output.find(word), std::string::npos) << word << " in\n" << result.output;
+    EXPECT_NE(result.output().find(word), std::string::npos) << word << " in\n" << result.output();
   ASSERT_TRUE(std::filesystem::exists(directory / "checkpoint.h5"));
   const run::RunCheckpoint checkpoint = run::read_run_checkpoint(directory / "checkpoint.h5");
   // The checkpoint kept is from before the blow-up and holds a sane state.

@@ -20,8 +20,8 @@
 #include <numeric>
 
 #include "config/config.hpp"
+#include "fresh_directory.hpp"
 #include "output/run_file.hpp"
-#include "process.hpp"
 #include "run/driver.hpp"
 #include "run/summary.hpp"
 

@@ -20,9 +20,9 @@ class Resume : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     reference_ = fresh_directory("gouge-resume-reference");
-    const ProcessResult result = run_process(
-        gouge_executable, small_run(reference_, shear_steps, 1), reference_.string() + ".log");
-    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const CommandResult result = run_child(gouge_executable, small_run(reference_, shear_steps, 1),
+                                           ChildLogs::combined(reference_.string() + ".log"));
+    ASSERT_EQ(result.exit_code, 0) << result.output();
   }
   static std::filesystem::path reference_;
 };
@@ -36,20 +36,20 @@ TEST_F(Resume, KilledWithSigkillAndResumedIsBitwiseIdentical) {
     const std::filesystem::path directory = fresh_directory("gouge-resume-killed");
     {
       ChildProcess child(gouge_executable, small_run(directory, shear_steps, 2),
-                         directory.string() + ".log");
+                         ChildLogs::combined(directory.string() + ".log"));
       ASSERT_TRUE(wait_for_checkpoints(child, directory / "checkpoint.h5", checkpoints))
           << "the run ended before it could be killed";
       std::this_thread::sleep_for(std::chrono::milliseconds(random() % 40));
       child.signal(SIGKILL);
-      const ProcessResult killed = child.wait();
-      ASSERT_EQ(killed.signal, SIGKILL) << killed.output;
+      const CommandResult killed = child.wait();
+      ASSERT_EQ(killed.signal, SIGKILL) << killed.output();
     }
     std::vector<std::string> resume = small_run(directory, shear_steps, 1);
     resume.push_back("--resume");
-    const ProcessResult resumed =
-        run_process(gouge_executable, resume, directory.string() + ".log2");
-    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-    EXPECT_NE(resumed.output.find("resuming"), std::string::npos) << resumed.output;
+    const CommandResult resumed =
+        run_child(gouge_executable, resume, ChildLogs::combined(directory.string() + ".log2"));
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output();
+    EXPECT_NE(resumed.output().find("resuming"), std::string::npos) << resumed.output();
     expect_same_run(reference_, directory);
   }
 }
@@ -58,30 +58,31 @@ TEST_F(Resume, SigtermCheckpointsExits143AndResumes) {
   const std::filesystem::path directory = fresh_directory("gouge-resume-terminated");
   {
     ChildProcess child(gouge_executable, small_run(directory, shear_steps, 2),
-                       directory.string() + ".log");
+                       ChildLogs::combined(directory.string() + ".log"));
     ASSERT_TRUE(wait_for_checkpoints(child, directory / "checkpoint.h5", 8));
     child.signal(SIGTERM);
-    const ProcessResult stopped = child.wait();
-    EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.output;
-    EXPECT_NE(stopped.output.find("checkpoint written"), std::string::npos) << stopped.output;
+    const CommandResult stopped = child.wait();
+    EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.output();
+    EXPECT_NE(stopped.output().find("checkpoint written"), std::string::npos) << stopped.output();
   }
   // Resuming needs only the directory: the configuration is in it.
-  const ProcessResult resumed =
-      run_process(gouge_executable, {"run", "--resume", "-o", directory.string()},
-                  directory.string() + ".log2");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const CommandResult resumed =
+      run_child(gouge_executable, {"run", "--resume", "-o", directory.string()},
+                ChildLogs::combined(directory.string() + ".log2"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output();
   expect_same_run(reference_, directory);
 }
 
 TEST_F(Resume, AFinishedRunGivenMoreStepsShearsOn) {
   const std::filesystem::path directory = fresh_directory("gouge-resume-extended");
-  const ProcessResult first =
-      run_process(gouge_executable, small_run(directory, 2500, 2), directory.string() + ".log");
-  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const CommandResult first = run_child(gouge_executable, small_run(directory, 2500, 2),
+                                        ChildLogs::combined(directory.string() + ".log"));
+  ASSERT_EQ(first.exit_code, 0) << first.output();
   std::vector<std::string> more = small_run(directory, shear_steps, 2);
   more.push_back("--resume");
-  const ProcessResult second = run_process(gouge_executable, more, directory.string() + ".log2");
-  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const CommandResult second =
+      run_child(gouge_executable, more, ChildLogs::combined(directory.string() + ".log2"));
+  ASSERT_EQ(second.exit_code, 0) << second.output();
   // The end of the short run wrote an extra row and snapshot; the longer run
   // does not have them, so compare the series only up to what both share.
   const output::RunFile a = output::RunFile::open(reference_, output::Access::read_only);

@@ -10,6 +10,7 @@
 add_executable(gouge-slurm-tests test_slurm_sweep.cpp)
 target_link_libraries(gouge-slurm-tests PRIVATE GTest::gtest_main gouge::output
                                                 nlohmann_json::nlohmann_json)
+target_include_directories(gouge-slurm-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(gouge-slurm-tests PRIVATE
   GOUGE_EXECUTABLE="$<TARGET_FILE:gouge>"
   GOUGE_START_SLURM_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/start_slurm.sh"

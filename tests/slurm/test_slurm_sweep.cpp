@@ -9,33 +9,27 @@
 // The sweeps are run once, in SetUpTestSuite, and the tests check what they left: each sweep
 // takes a while, and every test looks at the same pair.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cstdint>
-#include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "output/run_file.hpp"
-
-extern char** environ;
 
 namespace gouge::test {
 namespace {
@@ -85,96 +79,20 @@ cpus_per_task = 1
 // ---------------------------------------------------------------------------------------------
 // Child processes.
 
-struct CommandResult {
-  int exit_code = -1;  // the child's exit status, or -1 when a signal ended it
-  int signal = 0;      // the signal that ended it, or 0
-  std::string standard_output, standard_error;
-  double seconds = 0.0;  // wall-clock time
-};
-
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Longest a sweep may take: well under a minute on two cores when nothing is wrong.
 constexpr double sweep_timeout_seconds = 300.0;
 // Longest start_slurm.sh may take: apt-get (which may wait for another apt's lock) included.
 constexpr double start_timeout_seconds = 600.0;
 
 // Runs `program arguments...` with this process's environment plus `environment`, stdout and
-// stderr to logs/NAME.stdout and logs/NAME.stderr (kept for a failure's report), stdin from
-// /dev/null; stopped (SIGTERM, SIGKILL 10 s later) after timeout_seconds.
+// stderr to logs/NAME.stdout and logs/NAME.stderr (kept for a failure's report). A child that
+// hangs (a sweep following a job that never ends) is stopped after timeout_seconds rather than
+// by ctest's timeout, which would leave the daemons running: TearDownTestSuite must run.
 CommandResult run_command(const std::string& program, const std::vector<std::string>& arguments,
                           const std::map<std::string, std::string>& environment,
                           const fs::path& logs, const std::string& name, double timeout_seconds) {
-  fs::create_directories(logs);
-  const fs::path output_log = logs / (name + ".stdout");
-  const fs::path error_log = logs / (name + ".stderr");
-  // Built before fork: the child only calls what is safe between fork and exec.
-  std::vector<std::string> argument_strings = {program};
-  argument_strings.insert(argument_strings.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& argument : argument_strings)
-    argv.push_back(argument.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> environment_strings;
-  for (char** variable = environ; *variable != nullptr; ++variable) {
-    const std::string entry = *variable;
-    if (!environment.contains(entry.substr(0, entry.find('='))))
-      environment_strings.push_back(entry);
-  }
-  for (const auto& [key, value] : environment)
-    environment_strings.push_back(key + "=" + value);
-  std::vector<char*> envp;
-  for (std::string& entry : environment_strings)
-    envp.push_back(entry.data());
-  envp.push_back(nullptr);
-
-  std::cout.flush();
-  std::cerr.flush();
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int input = open("/dev/null", O_RDONLY);
-    const int output = open(output_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int error = open(error_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(input, 0);
-    dup2(output, 1);
-    dup2(error, 2);
-    execve(argv[0], argv.data(), envp.data());
-    _exit(127);
-  }
-  CommandResult result;
-  int status = 0;
-  // A child that hangs (a sweep following a job that never ends) is stopped here rather than
-  // by ctest's timeout, which would leave the daemons running: TearDownTestSuite must run.
-  auto deadline = start + std::chrono::duration<double>(timeout_seconds);
-  bool terminated = false;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      if (!terminated)
-        std::cout << "[  timeout ] " << name << ": stopped after " << timeout_seconds << " s\n";
-      kill(pid, terminated ? SIGKILL : SIGTERM);
-      terminated = true;
-      deadline += std::chrono::seconds(10);  // for the SIGTERM, then SIGKILL
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
-  result.standard_output = read_bytes(output_log);
-  result.standard_error = read_bytes(error_log);
-  return result;
-}
-
-std::string describe(const CommandResult& result) {
-  return "exit code " + std::to_string(result.exit_code) + ", signal " +
-         std::to_string(result.signal) + "\n--- stdout:\n" + result.standard_output +
-         "--- stderr:\n" + result.standard_error;
+  return run_child(program, arguments, ChildLogs::separate(logs, name),
+                   {.environment = environment, .timeout_seconds = timeout_seconds});
 }
 
 // The NAME=VALUE lines that start_slurm.sh prints after its line "environment:".

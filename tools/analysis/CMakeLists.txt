@@ -17,5 +17,6 @@ target_compile_definitions(gouge_analysis PRIVATE
   GOUGE_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_analysis.py"
   GOUGE_INSTALLED_PLOT_SCRIPT="${CMAKE_INSTALL_FULL_DATADIR}/gouge/plot_analysis.py")
 gouge_warnings(gouge_analysis)
-install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_analysis.py DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge
+install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_analysis.py ${PROJECT_SOURCE_DIR}/tools/plot_common.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge
         OPTIONAL)
