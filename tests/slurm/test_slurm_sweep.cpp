@@ -20,7 +20,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -249,7 +248,9 @@ TEST_F(SlurmSweep, TheManifestHasEveryRunDoneAndTheArrayJob) {
   ASSERT_TRUE(fs::exists(slurm_sweep() / "manifest.json")) << describe(slurm_first_);
   const json manifest = read_json(slurm_sweep() / "manifest.json");
   EXPECT_EQ(manifest.at("backend"), "slurm");
-  EXPECT_TRUE(std::regex_match(manifest.value("slurm_job", ""), std::regex("[0-9]+")))
+  // (No std::regex: GCC 12 warns inside <regex> in the sanitizer build.)
+  const std::string job = manifest.value("slurm_job", "");
+  EXPECT_TRUE(!job.empty() && job.find_first_not_of("0123456789") == std::string::npos)
       << manifest.dump(2);
   ASSERT_EQ(manifest.at("runs").size(), sweep_runs) << manifest.dump(2);
   for (const json& run : manifest.at("runs")) {
@@ -266,9 +267,7 @@ TEST_F(SlurmSweep, TheArrayScriptHasOneTaskPerRun) {
   ASSERT_TRUE(fs::exists(script)) << describe(slurm_first_);
   const std::string text = read_bytes(script);
   EXPECT_TRUE(text.starts_with("#!/bin/bash\n")) << text;
-  std::smatch array;
-  ASSERT_TRUE(std::regex_search(text, array, std::regex("#SBATCH --array=([0-9,]+)\n"))) << text;
-  EXPECT_EQ(array[1].str(), "0,1") << text;
+  EXPECT_NE(text.find("#SBATCH --array=0,1\n"), std::string::npos) << text;
   for (const std::string line :
        {"#SBATCH --cpus-per-task=1\n", "#SBATCH --time=00:10:00\n", "#SBATCH --mem=512M\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
