@@ -2,6 +2,7 @@
 // run.h5 and summary.json (run_analysis.hpp; the layout is in README.md).
 #include "gouge/analysis/run_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -75,13 +76,17 @@ void write_slips(output::AnalysisFile& out, const std::string& group,
   out.attribute(group, "recurrence_deviation", r.deviation);
 }
 
+// Slip events with at least one grain broken inside them (paper Fig. 6, red bars).
+std::size_t count_with_breakage(std::span<const SlipEvent> slips) {
+  return static_cast<std::size_t>(
+      std::count_if(slips.begin(), slips.end(), [](const SlipEvent& e) { return e.broken > 0; }));
+}
+
 json slip_summary(std::span<const SlipEvent> slips, double threshold) {
-  std::size_t with_breakage = 0;
+  const std::size_t with_breakage = count_with_breakage(slips);
   std::vector<double> drops;
-  for (const SlipEvent& e : slips) {
-    if (e.broken > 0) ++with_breakage;
+  for (const SlipEvent& e : slips)
     drops.push_back(e.friction_drop);
-  }
   const Recurrence r = recurrence(slips);
   const double count = static_cast<double>(slips.size());
   return {{"threshold", threshold},
@@ -262,8 +267,7 @@ AnalysisReport analyze_run(const std::filesystem::path& run_directory,
   report.window_start = input.window_start;
   report.window_end = input.window_end;
   report.slips = slips.size();
-  for (const SlipEvent& e : slips)
-    if (e.broken > 0) ++report.slips_with_breakage;
+  report.slips_with_breakage = count_with_breakage(slips);
   report.major_slips = major_slips.size();
   report.fragmentation_events = fragmentation.size();
   report.friction_mean = friction.mean;
