@@ -52,10 +52,14 @@ struct WallEnergy {
   double lever = 0.0;
   const ContactInput<double> in =
       detail::wall_contact_input(normal, velocity, p, q, overlap, lever);
-  TangentialSpring<double> spring{wall.spring_x[q], wall.spring_y[q], wall.spring_z[q]};
+  // A frictionless wall's springs stay zero: they are neither read nor written
+  // (measured: the loads of these rarely touched arrays were most of the cost
+  // of a wall contact).
+  TangentialSpring<double> spring{0.0, 0.0, 0.0};
+  if (wall.frictional) spring = {wall.spring_x[q], wall.spring_y[q], wall.spring_z[q]};
   const ContactOutput<double> out =
-      hertz_mindlin(in, wall.coefficients[q], spring, history_time_step, overlap > 0.0);
-  if (store_history) {
+      detail::wall_law(in, wall.coefficients[q], spring, history_time_step, overlap > 0.0);
+  if (store_history && wall.frictional) {
     wall.spring_x[q] = spring.x;
     wall.spring_y[q] = spring.y;
     wall.spring_z[q] = spring.z;
@@ -90,6 +94,10 @@ struct WallEnergy {
   torque[2] += lever * out.torque_z;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 void Simulation::gather_and_finish(bool finish_step) {
@@ -100,7 +108,6 @@ void Simulation::gather_and_finish(bool finish_step) {
   const std::uint32_t* gather_begin = pairs_.gather_begin.data();
   const std::uint32_t* gather_entries = pairs_.gather_entries.data();
   const PairResult* results = pairs_.results.data();
-  const std::size_t free_count = free_count_;
 
   const WallEnergy wall_energy{p.field(wall_energy_fields_[0]).data(),
                                p.field(wall_energy_fields_[1]).data(),
@@ -124,58 +131,84 @@ void Simulation::gather_and_finish(bool finish_step) {
                         wall_frictional_[w]};
   }
 
-  for_each_slice([&](std::size_t slice) {
-    const std::size_t begin = particle_slices_[slice], end = particle_slices_[slice + 1];
-    for (std::size_t q = begin; q < end; ++q) {
-      const double radius = p.radius[q];
-      // Scalar accumulators (registers); the walls below take arrays.
-      double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-      // As i: +force, torque r_i' (n × F_t); as j: −force, torque
-      // r_j' (n × F_t), the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
-      for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
-        const std::uint32_t entry = gather_entries[m];
-        const PairResult& r = results[entry >> 1];
-        // Arithmetic, not a branch: the role is unpredictable.
-        const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
-        const double lever = radius - r.half_overlap;
-        fx += sign * r.force_x;
-        fy += sign * r.force_y;
-        fz += sign * r.force_z;
-        tx += lever * r.torque_x;
-        ty += lever * r.torque_y;
-        tz += lever * r.torque_z;
+  // Sum of particle q's pair results (force and torque) in its fixed entry order.
+  // As i: +force, torque r_i' (n × F_t); as j: −force, torque r_j' (n × F_t),
+  // the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
+  const auto sum_pairs = [&](std::size_t q, double force[3], double torque[3]) {
+    const double radius = p.radius[q];
+    // Scalar accumulators (registers); the walls take arrays.
+    double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+    for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
+      const std::uint32_t entry = gather_entries[m];
+      const PairResult& r = results[entry >> 1];
+      // Arithmetic, not a branch: the role is unpredictable.
+      const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
+      const double lever = radius - r.half_overlap;
+      fx += sign * r.force_x;
+      fy += sign * r.force_y;
+      fz += sign * r.force_z;
+      tx += lever * r.torque_x;
+      ty += lever * r.torque_y;
+      tz += lever * r.torque_z;
+    }
+    force[0] = fx, force[1] = fy, force[2] = fz;
+    torque[0] = tx, torque[1] = ty, torque[2] = tz;
+  };
+  const auto store = [&](std::size_t q, const double force[3], const double torque[3]) {
+    p.force_x[q] = force[0];
+    p.force_y[q] = force[1];
+    p.force_z[q] = force[2];
+    p.torque_x[q] = torque[0];
+    p.torque_y[q] = torque[1];
+    p.torque_z[q] = torque[2];
+  };
+
+  // A free grain: its pairs, its walls, and in a step the second half kick.
+  const auto gather_free = [&](std::size_t q) {
+    // The walls' overlaps first, so that the coefficients of a wall contact
+    // (an array touched only at the walls, so rarely in cache) are fetched
+    // while the pairs are summed.
+    const double radius = p.radius[q];
+    std::array<double, max_walls> overlaps;
+    for (std::size_t w = 0; w < wall_count; ++w) {
+      const WallView& wall = walls[w];
+      overlaps[w] = radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
+                              wall.normal_z * p.position_z[q] - wall.offset);
+      if (overlaps[w] > 0.0) __builtin_prefetch(&wall.coefficients[q]);
+    }
+    double force[3], torque[3];
+    sum_pairs(q, force, torque);
+    for (std::size_t w = 0; w < wall_count; ++w) {
+      const WallView& wall = walls[w];
+      const double overlap = overlaps[w];
+      const bool just_left =
+          wall_energy.tracked && (wall.last_force_x[q] != 0.0 || wall.last_force_y[q] != 0.0 ||
+                                  wall.last_force_z[q] != 0.0);
+      if (overlap > 0.0 || just_left) {
+        wall_contact(wall, p, q, overlap, history_time_step, finish_step, wall_energy, force,
+                     torque);
+      } else if (finish_step && wall.frictional) {
+        // Apart: the wall's spring is forgotten.
+        wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
       }
-      double force[3] = {fx, fy, fz}, torque[3] = {tx, ty, tz};
-      if (q < free_count) {
-        for (std::size_t w = 0; w < wall_count; ++w) {
-          const WallView& wall = walls[w];
-          const double overlap =
-              radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
-                        wall.normal_z * p.position_z[q] - wall.offset);
-          const bool just_left =
-              wall_energy.tracked && (wall.last_force_x[q] != 0.0 || wall.last_force_y[q] != 0.0 ||
-                                      wall.last_force_z[q] != 0.0);
-          if (overlap > 0.0 || just_left) {
-            wall_contact(wall, p, q, overlap, history_time_step, finish_step, wall_energy, force,
-                         torque);
-          } else if (finish_step && wall.frictional) {
-            // Apart: the wall's spring is forgotten.
-            wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
-          }
-        }
-      }
-      if (finish_step && q < free_count) {
-        detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
-      }
-      p.force_x[q] = force[0];
-      p.force_y[q] = force[1];
-      p.force_z[q] = force[2];
-      p.torque_x[q] = torque[0];
-      p.torque_y[q] = torque[1];
-      p.torque_z[q] = torque[2];
+    }
+    if (finish_step)
+      detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
+    store(q, force, torque);
+  };
+
+  for_each_slice([&](std::size_t index) {
+    const Slice& slice = slices_[index];
+    for (std::size_t q = slice.free_begin; q < slice.free_end; ++q)
+      gather_free(q);
+    // Rigid members: only their pair forces, which their groups sum.
+    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q) {
+      double force[3], torque[3];
+      sum_pairs(q, force, torque);
+      store(q, force, torque);
     }
   });
-  times_.gather += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  times_.gather += seconds_since(start);
 }
 
 }  // namespace gouge

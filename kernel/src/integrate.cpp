@@ -36,16 +36,15 @@ void Simulation::integrate_first_half() {
   // result does not depend on the slicing).
   if (kinematics_.size() != p.size()) kinematics_.resize(p.size());
   detail::Kinematics* records = kinematics_.data();
-  const std::size_t free_count = free_count_;
-  for_each_slice([&](std::size_t slice) {
-    const std::size_t begin = particle_slices_[slice], end = particle_slices_[slice + 1];
+  for_each_slice([&](std::size_t index) {
+    const Slice& slice = slices_[index];
     double largest = 0.0;
     const auto moved = [&](std::size_t q, double x, double y, double z) {
       const double dx = x - built_x_[q], dy = y - built_y_[q], dz = z - built_z_[q];
       const double squared = dx * dx + dy * dy + dz * dz;
       largest = squared > largest ? squared : largest;
     };
-    for (std::size_t q = begin; q < std::min(end, free_count); ++q) {
+    for (std::size_t q = slice.free_begin; q < slice.free_end; ++q) {
       // Everything is read into locals first: the stores below may alias
       // any double array as far as the compiler knows.
       const double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
@@ -64,7 +63,7 @@ void Simulation::integrate_first_half() {
       records[q] = detail::Kinematics{x,  y,   z,         radius,    vx,        vy,
                                       vz, 0.0, kicked.wx, kicked.wy, kicked.wz, 0.0};
     }
-    for (std::size_t q = std::max(begin, free_count); q < end; ++q) {
+    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q) {
       const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;
       const double x = p.position_x[q] + dt * v.x();
       const double y = p.position_y[q] + dt * v.y();
@@ -80,7 +79,7 @@ void Simulation::integrate_first_half() {
       records[q] =
           detail::Kinematics{x, y, z, radius, v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, 0.0, 0.0};
     }
-    slice_largest_[slice] = largest;
+    slice_largest_[index] = largest;
   });
   double largest = 0.0;
   for (double value : slice_largest_)

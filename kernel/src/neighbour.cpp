@@ -29,7 +29,7 @@ int CellGrid::cell_of(double x, double y, double z) const {
   const int cx = clamp_cell(x, origin_x, inverse_size_x, count_x);
   const int cy = clamp_cell(y, origin_y, inverse_size_y, count_y);
   const int cz = clamp_cell(z, origin_z, inverse_size_z, count_z);
-  return (cz * count_y + cy) * count_x + cx;
+  return index(cx, cy, cz);
 }
 
 CellGrid make_grid(const ParticleStore& particles, const Box& box, double cutoff) {
@@ -145,9 +145,9 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   // Calls visit(j, shift_x) for every partner j > i of particle i within reach.
   const auto for_each_partner = [&](std::size_t i, auto&& visit) {
     const int own = cell[i];
-    const int cx = own % grid.count_x;
-    const int cy = (own / grid.count_x) % grid.count_y;
-    const int cz = own / (grid.count_x * grid.count_y);
+    const int cz = own % grid.count_z;
+    const int cy = (own / grid.count_z) % grid.count_y;
+    const int cx = own / (grid.count_z * grid.count_y);
     const double xi = particles.position_x[i], yi = particles.position_y[i],
                  zi = particles.position_z[i];
     const double ri = particles.radius[i];
@@ -165,7 +165,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
           } else if (x < 0 || x >= grid.count_x) {
             continue;
           }
-          const std::size_t c = static_cast<std::size_t>((z * grid.count_y + y) * grid.count_x + x);
+          const std::size_t c = static_cast<std::size_t>(grid.index(x, y, z));
           for (std::uint32_t m = cell_begin[c]; m < cell_begin[c + 1]; ++m) {
             const std::size_t j = cell_members[m];
             if (j <= i) continue;

@@ -19,6 +19,10 @@ struct CellGrid {
 
   std::int64_t cell_count() const { return std::int64_t{count_x} * count_y * count_z; }
   int cell_of(double x, double y, double z) const;
+  // x slowest: the particles sorted by cell (spatial_order) then fall into
+  // slabs along x, the longest axis of a shear layer, so the threads' slices
+  // (Simulation::assign_slices) share only the small y–z faces between slabs.
+  int index(int cx, int cy, int cz) const { return (cx * count_y + cy) * count_z + cz; }
 };
 
 // A grid whose cells are at least `cutoff` wide in every direction and, in a

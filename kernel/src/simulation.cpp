@@ -231,39 +231,56 @@ void Simulation::rebuild() {
 
 void Simulation::assign_slices() {
   // Equal work per slice: each particle costs about its gather entries (its
-  // pairs as i and as j) plus one for its integration.
+  // pairs as i and as j) plus one for its integration. The grains are split by
+  // that work; the members (the plates) in the same proportion, which puts the
+  // plate spheres a thread owns next to its grains (both runs are in x order),
+  // so the gather reads few pair results written by the other core.
   const std::size_t n = particles_.size();
-  const std::size_t slices = static_cast<std::size_t>(threads_);
+  const std::size_t free_count = std::min(free_count_, n);
+  const std::size_t members = n - free_count;
+  const std::size_t count = static_cast<std::size_t>(threads_);
   const bool built = pairs_.gather_begin.size() == n + 1;
   const auto work_before = [&](std::size_t q) -> double {
     return static_cast<double>(q) + (built ? static_cast<double>(pairs_.gather_begin[q]) : 0.0);
   };
-  const double total = work_before(n);
-  slice_largest_.assign(slices, 0.0);
-  particle_slices_.assign(slices + 1, n);
-  particle_slices_[0] = 0;
+  std::vector<std::size_t> free_bounds(count + 1, free_count);
+  free_bounds[0] = 0;
   std::size_t q = 0;
-  for (std::size_t t = 1; t < slices; ++t) {
-    const double target = total * static_cast<double>(t) / static_cast<double>(slices);
-    while (q < n && work_before(q) < target)
+  for (std::size_t t = 1; t < count; ++t) {
+    const double target =
+        work_before(free_count) * static_cast<double>(t) / static_cast<double>(count);
+    while (q < free_count && work_before(q) < target)
       ++q;
-    particle_slices_[t] = q;
+    free_bounds[t] = q;
   }
   // A slice's pairs are those whose first particle it owns, rounded to whole
   // SIMD batches (pairs are sorted by first particle).
-  pair_slices_.assign(slices + 1, pairs_.padded_count());
-  pair_slices_[0] = 0;
-  for (std::size_t t = 1; t < slices; ++t) {
-    std::size_t first_pair = 0;
-    if (built) {
-      const auto begin = pairs_.first.begin(),
-                 end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
-      first_pair = static_cast<std::size_t>(
-          std::lower_bound(begin, end, static_cast<std::int64_t>(particle_slices_[t])) - begin);
-    }
-    pair_slices_[t] = std::min(pairs_.padded_count(),
-                               (first_pair + pair_padding - 1) / pair_padding * pair_padding);
+  const auto first_pair_of = [&](std::size_t particle) -> std::size_t {
+    if (!built) return 0;
+    const auto begin = pairs_.first.begin(),
+               end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
+    const std::size_t first = static_cast<std::size_t>(
+        std::lower_bound(begin, end, static_cast<std::int64_t>(particle)) - begin);
+    return std::min(pairs_.padded_count(),
+                    (first + pair_padding - 1) / pair_padding * pair_padding);
+  };
+  slices_.assign(count, Slice{});
+  std::size_t member = free_count, pair = 0;
+  for (std::size_t t = 0; t < count; ++t) {
+    Slice& slice = slices_[t];
+    slice.free_begin = free_bounds[t];
+    slice.free_end = free_bounds[t + 1];
+    slice.member_begin = member;
+    member = t + 1 == count
+                 ? n
+                 : free_count + (free_count == 0 ? members * (t + 1) / count
+                                                 : members * free_bounds[t + 1] / free_count);
+    slice.member_end = member;
+    slice.pair_begin = pair;
+    pair = t + 1 == count ? pairs_.padded_count() : first_pair_of(free_bounds[t + 1]);
+    slice.pair_end = pair;
   }
+  slice_largest_.assign(count, 0.0);
 }
 
 void Simulation::refresh_coefficients() {
@@ -333,7 +350,7 @@ void Simulation::pair_forces(bool advance_history) {
       advance_history, settings_.track_energy, settings_.time_step};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   for_each_slice(
-      [&](std::size_t slice) { pass(args, pair_slices_[slice], pair_slices_[slice + 1]); });
+      [&](std::size_t slice) { pass(args, slices_[slice].pair_begin, slices_[slice].pair_end); });
   kinematics_current_ = false;  // the gather changes velocities next
   times_.force += seconds_since(start);
 }

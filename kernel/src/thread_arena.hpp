@@ -6,10 +6,13 @@
 // per thread (Simulation::assign_slices): thread t always integrates, computes
 // the pairs of, and gathers the same particles, so what one phase writes the
 // next reads on the same core. Slices change who computes what, never the
-// result. (On these virtual machines the 2-thread speed-up of shear8k itself
-// varies over time between about 1.05x and 1.8x, with slices and with TBB's
-// own partitioning alike, while two 1-thread runs side by side keep full
-// speed: compare variants within one run.)
+// result. What decides the 2-thread speed-up is how much the slices share:
+// with cells ordered z slowest, the two halves of shear8k met on a plane
+// 11 mm × 1.6 mm wide and all plate spheres were one thread's, and 2 threads
+// were slower than one (93 against 81 ns per grain-step); with x slowest and
+// the plates split alike (neighbour.hpp, Simulation::Slice) they meet on two
+// 1.6 mm × 0.8 mm faces, and 2 threads run 1.6 times faster than one
+// (gouge-bench shear8k_step, medians in one run).
 
 #include <utility>
 
@@ -34,7 +37,7 @@ void Simulation::run_in_arena(Body&& body) {
 
 template <class Body>
 void Simulation::for_each_slice(Body&& body) {
-  const std::size_t slices = particle_slices_.size() - 1;
+  const std::size_t slices = slices_.size();
   run_in_arena([&] {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, slices, 1),

@@ -5,7 +5,7 @@
 //
 // The wall is body j, a flat, infinitely massive plane (R* = r, m* = m), with the
 // coefficients the gather uses (wall_coefficients_, refreshed at rebuilds) and
-// the law itself (hertz_mindlin), evaluated with history_time_step = 0 on a copy
+// the law itself (detail::wall_law), evaluated with history_time_step = 0 on a copy
 // of the spring so that nothing of the state changes.
 
 #include <stdexcept>
@@ -51,7 +51,7 @@ void Simulation::wall_contacts(std::vector<WallContact>& contacts) const {
           detail::wall_contact_input(normal, velocity, p, q, force_overlap, lever);
       TangentialSpring<double> spring = stored;  // a copy: history is not advanced
       const ContactOutput<double> out =
-          hertz_mindlin(in, coefficients, spring, 0.0, force_overlap > 0.0);
+          detail::wall_law(in, coefficients, spring, 0.0, force_overlap > 0.0);
 
       WallContact contact;
       contact.particle = q;

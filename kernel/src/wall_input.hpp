@@ -32,4 +32,18 @@ inline ContactInput<double> wall_contact_input(const double wall_normal[3],
           p.velocity_z[q] - wall_velocity[2] + sx * ny - sy * nx};
 }
 
+// The law against a wall: frictionless walls (μ = 0 for this grain) take the
+// normal-only form, which costs about half (measured: gouge-bench shear8k, whose
+// side walls are smooth); the spring then stays zero.
+inline ContactOutput<double> wall_law(const ContactInput<double>& in,
+                                      const ContactCoefficients<double>& coefficients,
+                                      TangentialSpring<double>& spring, double history_time_step,
+                                      bool touching) {
+  if (coefficients.friction == 0.0) {
+    spring = {0.0, 0.0, 0.0};
+    return hertz_frictionless(in, coefficients, touching);
+  }
+  return hertz_mindlin(in, coefficients, spring, history_time_step, touching);
+}
+
 }  // namespace gouge::detail

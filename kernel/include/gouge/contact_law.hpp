@@ -153,4 +153,36 @@ ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoe
   return out;
 }
 
+// The law for a frictionless contact (μ = 0, e.g. the smooth side walls of a
+// shear cell): the normal part of hertz_mindlin alone, F = −(k_n δ + γ_n u·n) n,
+// with no tangential force, no torque and the spring left at zero. It is
+// hertz_mindlin's result for μ = 0 (which slides at every advancing step with
+// a zero force and a reset spring) at two square roots instead of three and no
+// division; it also keeps |F_t| ≤ μ|F_n| = 0 in evaluations that do not
+// advance history, where hertz_mindlin would leave a tangential damping force.
+template <class Real, class Mask>
+ContactOutput<Real> hertz_frictionless(const ContactInput<Real>& in,
+                                       const ContactCoefficients<Real>& k, Mask touching) {
+  using lane::select;
+  using lane::sqrt;
+  const Real zero(0.0);
+  const Real overlap = select(touching, in.overlap, zero);
+  const Real root_overlap = sqrt(overlap);
+  const Real normal_stiffness = k.stiffness * root_overlap;
+  const Real normal_damping = k.damping * sqrt(root_overlap);
+  const Real approach =
+      in.velocity_x * in.normal_x + in.velocity_y * in.normal_y + in.velocity_z * in.normal_z;
+  const Real normal =
+      select(touching, normal_stiffness * overlap + normal_damping * approach, zero);
+  ContactOutput<Real> out;
+  out.force_x = zero - normal * in.normal_x;
+  out.force_y = zero - normal * in.normal_y;
+  out.force_z = zero - normal * in.normal_z;
+  out.torque_x = out.torque_y = out.torque_z = zero;
+  out.normal_force = normal;
+  out.normal_damping_power = select(touching, normal_damping * approach * approach, zero);
+  out.tangential_damping_power = zero;
+  return out;
+}
+
 }  // namespace gouge

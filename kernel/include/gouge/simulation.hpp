@@ -195,10 +195,17 @@ class Simulation {
   std::int64_t step_count_ = 0;
 
   int threads_ = 0;
-  // Each thread owns one contiguous slice of particles in every phase, and the
-  // pairs whose first particle is in it, so data stays in that core's caches:
-  // particles [particle_slices_[t], particle_slices_[t+1]), pairs likewise.
-  std::vector<std::size_t> particle_slices_, pair_slices_;
+  // What one thread owns in every phase, so data stays in that core's caches:
+  // a run of free grains, a run of rigid members from the same stretch of x
+  // (both are sorted by cell, x slowest), and the pairs whose first particle is
+  // one of its grains (a member is never first: members sort after all grains
+  // and never pair with each other).
+  struct Slice {
+    std::size_t free_begin = 0, free_end = 0;
+    std::size_t member_begin = 0, member_end = 0;
+    std::size_t pair_begin = 0, pair_end = 0;
+  };
+  std::vector<Slice> slices_;
   std::vector<double> slice_largest_;
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
