@@ -197,6 +197,59 @@ void breakage_pass_shear8k(benchmark::State& state) {
       seconds / passes * 1e9 / (5000.0 * static_cast<double>(grain_count(*simulation)));
 }
 
+// What breakage adds to a run of shear8k: `passes` check intervals of 5000
+// steps (the paper's), each followed by a breakage pass, from strengths drawn
+// at q_crit = range(0) MPa; the energy budget is on, as in `gouge run`. The
+// first pass finds every grain already above its strength (the burst a run
+// sees when breakage starts); later passes find the grains newly loaded past
+// theirs and retry those given up before. pass_percent is the passes' time
+// over the stepping's: the figure the issue bounds at 2%.
+void breakage_run_shear8k(benchmark::State& state) {
+  constexpr std::int64_t interval = 5000;
+  constexpr int passes = 4;
+  gouge::bench::Shear8kOptions options;
+  options.threads = static_cast<int>(state.range(1));
+  options.track_energy = true;
+  gouge::breakage::BreakageSettings settings;
+  settings.law = {static_cast<double>(state.range(0)) * 1e6, 2.17, 250e-6};
+  settings.min_diameter = 70e-6;
+  settings.fragment_material = 0;
+  double step_seconds = 0.0, pass_seconds = 0.0, first_pass = 0.0, broken = 0.0, given_up = 0.0;
+  std::int64_t grain_steps = 0;
+  for (auto _ : state) {
+    auto simulation = gouge::bench::make_shear8k(options);
+    std::mt19937_64 random(1);
+    gouge::breakage::assign_strengths(*simulation, settings.law, random);
+    gouge::breakage::PassBuffers buffers;
+    double elapsed = 0.0;
+    for (int pass = 0; pass < passes; ++pass) {
+      auto started = std::chrono::steady_clock::now();
+      grain_steps += interval * static_cast<std::int64_t>(grain_count(*simulation));
+      simulation->run(interval);
+      const double stepping =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      started = std::chrono::steady_clock::now();
+      const auto result = gouge::breakage::breakage_pass(*simulation, settings, random, buffers);
+      const double checking =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      step_seconds += stepping;
+      pass_seconds += checking;
+      if (pass == 0) first_pass += checking;
+      broken += static_cast<double>(result.broken.size());
+      given_up += static_cast<double>(result.given_up);
+      elapsed += stepping + checking;
+    }
+    state.SetIterationTime(elapsed);
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["pass_percent"] = 100.0 * pass_seconds / step_seconds;
+  state.counters["first_pass_ms"] = 1e3 * first_pass / runs;
+  state.counters["later_pass_ms"] = 1e3 * (pass_seconds - first_pass) / (runs * (passes - 1));
+  state.counters["step_ns_per_grain_step"] = 1e9 * step_seconds / static_cast<double>(grain_steps);
+  state.counters["broken"] = broken / runs;
+  state.counters["given_up"] = given_up / runs;
+}
+
 }  // namespace
 
 BENCHMARK(breakage_pass_shear8k)
@@ -206,6 +259,14 @@ BENCHMARK(breakage_pass_shear8k)
     ->Args({40, 1})
     ->Args({25, 1})
     ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(breakage_run_shear8k)
+    ->Name("breakage_run/shear8k")
+    ->ArgNames({"q_crit_MPa", "threads"})
+    ->Args({40, 1})
+    ->Args({25, 1})
+    ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(gouge_run_shear8k)

@@ -28,6 +28,12 @@ namespace {
 // each; a break given up is tried again at the next pass, so the cheapest wins.
 constexpr double fragment_reach = 1.2;
 
+// The relaxation's energy target as a fraction of the parent neighbourhood's
+// Hertz energy: the margin covers what the Hertz count leaves out (the
+// tangential springs, contacts between fixed particles) so that most relaxed
+// states pass the full energy test at the first try.
+constexpr double relaxation_target_fraction = 0.95;
+
 int ensure_field(ParticleStore& particles, const char* name, double initial) {
   const int index = particles.field_index(name);
   return index >= 0 ? index : particles.add_field(name, initial);
@@ -98,8 +104,10 @@ double neighbourhood_energy(const EnergyContext& context, const Cluster& cluster
       if (!cluster.movable[a] && !cluster.movable[b]) continue;
       Eigen::Vector3d d = cluster.position[b] - cluster.position[a];
       d.x() = minimum_image(d.x(), cluster.period_x);
-      const double overlap = cluster.radius[a] + cluster.radius[b] - d.norm();
-      if (overlap <= 0.0) continue;
+      const double contact = cluster.radius[a] + cluster.radius[b];
+      const double distance_squared = d.squaredNorm();
+      if (distance_squared >= contact * contact) continue;
+      const double overlap = contact - std::sqrt(distance_squared);
       TangentialSpring<double> spring{0.0, 0.0, 0.0};
       ContactCoefficients<double> k;
       const std::size_t i = std::min(original[a], original[b]),
@@ -167,8 +175,10 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
   const int strength_index =
       ensure_field(particles, strength_field, std::numeric_limits<double>::infinity());
   const int generation_index = ensure_field(particles, generation_field, 0.0);
+  const int refused_index = ensure_field(particles, refused_field, 0.0);
   const AlignedVector<double>& strength = particles.field(strength_index);
   const AlignedVector<double>& generation = particles.field(generation_index);
+  AlignedVector<double>& refused = particles.field(refused_index);
   const std::size_t n = particles.size();
 
   std::vector<std::size_t> reached;
@@ -180,6 +190,10 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     ++result.candidates;
     if (2.0 * particles.radius[p] < settings.min_diameter) {
       ++result.too_small;
+      continue;
+    }
+    if (!(buffers.stress.octahedral_shear[p] > refused[p])) {
+      ++result.waiting;
       continue;
     }
     reached.push_back(p);
@@ -264,14 +278,20 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
       cluster.movable.push_back(1);
       cluster.fragment.push_back(1);
     }
-    const RelaxationResult relaxed = relax_overlaps(cluster, before, settings.relaxation, random);
+    // The descent may stop once the fragments' neighbourhood holds a little
+    // less Hertz energy than the parent's did; the test below then decides on
+    // the full count (Hertz and tangential springs, all contacts).
+    const double target = relaxation_target_fraction * hertz_energy(with_parent);
+    const RelaxationResult relaxed =
+        relax_overlaps(cluster, before, settings.relaxation, random, target);
     // The break is taken when the relaxed neighbourhood holds no more elastic
     // energy (as the kernel counts it) than it did with the parent, and given
     // up otherwise: the pass never injects energy.
     const double energy_after = neighbourhood_energy(energy, cluster, original, material);
     const bool accepted = energy_after <= energy_before;
     if (!accepted) {
-      ++result.given_up;  // the grain stays whole; nothing was changed
+      ++result.given_up;  // the grain stays whole; nothing else was changed
+      refused[c] = buffers.stress.octahedral_shear[c];
       continue;
     }
     for (std::size_t m = 0; m < members.size(); ++m) {

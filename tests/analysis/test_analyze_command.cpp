@@ -34,9 +34,12 @@ using nlohmann::json;
 const std::string gouge_executable = GOUGE_EXECUTABLE;
 
 // The shared run: its length and its analysis window, seconds of shearing, as given to it.
+// The window ends inside the run: a run by duration stops within half a step of it, either
+// side (the step shrinks as fragments appear), and the run's own analysis clips its window to
+// where the run stopped.
 constexpr double run_duration = 0.003;
 constexpr double window_start = 0.0005;
-constexpr double window_end = 0.003;
+constexpr double window_end = 0.0029;
 constexpr double critical_strength = 25e6;  // Pa
 // The analysis defaults (runtime/src/config/schema.cpp, [analysis]).
 constexpr double default_threshold = 0.01;
@@ -232,7 +235,7 @@ class SharedRun {
                      "--set",
                      "analysis.window_start=0.0005 s",
                      "--set",
-                     "analysis.window_end=0.003 s"},
+                     "analysis.window_end=0.0029 s"},
                     root_ / "logs", "run");
     std::cout << "[  shared  ] gouge run took " << result_.seconds << " s (exit code "
               << result_.exit_code << ")\n";
@@ -317,10 +320,10 @@ TEST_F(AnalyzeRun, TheRunAnalysesItselfAtItsEnd) {
   ASSERT_EQ(summary["window"].size(), 2u);
   EXPECT_DOUBLE_EQ(summary["window"][0].get<double>(), window_start);
   EXPECT_DOUBLE_EQ(summary["window"][1].get<double>(), window_end);
-  // The run stops within a step of its duration; the window is clipped to that, not beyond.
+  // The run stops within half a step of its duration (a step is at most 1.5e-8 s).
   const double run_end = summary["run_end"].get<double>();
   EXPECT_GE(run_end, window_end);
-  EXPECT_NEAR(run_end, run_duration, 1e-6);
+  EXPECT_NEAR(run_end, run_duration, 1e-8);
 
   const Handle file = open_hdf5(run_directory() / "analysis.h5");
   ASSERT_TRUE(file.valid());

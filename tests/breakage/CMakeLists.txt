@@ -3,7 +3,8 @@
 # forces on known geometry, tensor rotation, the tensor invariants, the
 # kernel's total elastic energy) and against themselves at other thread counts;
 # the Weibull law (Kolmogorov–Smirnov), the Apollonian fragments (closed form)
-# and the invariants of the pass on a layer at 10 MPa.
+# the relaxation's energy descent (closed-form Hertz minimum) and the
+# invariants of the pass on a layer at 10 MPa.
 add_executable(gouge-breakage-tests
   test_octahedral_shear.cpp
   test_particle_stress.cpp
@@ -13,6 +14,7 @@ add_executable(gouge-breakage-tests
   test_weibull.cpp
   test_fragments.cpp
   test_pass.cpp
+  test_relaxation.cpp
 )
 target_link_libraries(gouge-breakage-tests PRIVATE GTest::gtest_main gouge::breakage gouge_bench_cases)
 # physics.hpp (reference formulas) and sheared_packing.hpp are shared with the kernel's tests.

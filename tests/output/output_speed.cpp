@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       argc > 1 ? fs::path(argv[1])
                : fs::temp_directory_path() / ("gouge-output-speed-" + std::to_string(::getpid()));
   fs::remove_all(base);
-  const std::vector<double> row = testing::make_row(20, 1);
+  const std::vector<double> row = testing::make_row(23, 1);
 
   {
     RunFile run = RunFile::create(base / "rows", RunFileSettings{});

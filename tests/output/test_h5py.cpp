@@ -31,7 +31,7 @@ assert attribute(run, "format") == "gouge-run", attribute(run, "format")
 assert int(run.attrs["format_version"]) == 1
 assert attribute(run, "config").startswith("[run]")
 columns = [c.decode() if isinstance(c, bytes) else c for c in run["series"].attrs["columns"]]
-assert columns[0] == "time" and columns[-1] == "phase" and len(columns) == 20, columns
+assert columns[0] == "time" and columns[-1] == "phase" and len(columns) == 23, columns
 for name in columns:
     column = run["series"][name]
     assert column.dtype == np.float64 and column.shape == (25,), (name, column.shape)
@@ -79,7 +79,7 @@ TEST(H5py, ReadsTheRunFileAndCheckpointAsDocumented) {
     settings.config = "[run]\nseed = 1\n";
     RunFile run = RunFile::create(scratch.path(), settings);
     for (size_t row = 0; row < 25; ++row)
-      run.append_row(testing::make_row(20, row));
+      run.append_row(testing::make_row(23, row));
     run.write_snapshot(testing::make_snapshot(120, 200, 1, 0.5, 50).view());
     for (int k = 0; k < 3; ++k) {
       BreakageEvent event;

@@ -24,6 +24,9 @@ namespace fs = std::filesystem;
 using testing::make_row;
 using testing::ScratchDirectory;
 
+// How many columns default_series_columns() has.
+constexpr size_t default_width = 23;
+
 RunFileSettings small_settings() {
   RunFileSettings settings;
   settings.config = "[run]\nname = \"test\"\n# ünïcødé survives\n";
@@ -32,11 +35,15 @@ RunFileSettings small_settings() {
 
 TEST(RunFileSeries, DefaultColumnsAreTheDesignsObservablesAndEnergyBudget) {
   const std::vector<std::string> columns = default_series_columns();
-  ASSERT_EQ(columns.size(), 20u);
+  ASSERT_EQ(columns.size(), default_width);
   EXPECT_EQ(columns.front(), "time");
-  EXPECT_EQ(columns[12], "time_step");
-  EXPECT_EQ(columns[16], "friction_dissipation");
-  EXPECT_EQ(columns[17], "breakage_dissipation");
+  EXPECT_EQ(columns[11], "broken");
+  EXPECT_EQ(columns[12], "breaks_given_up");
+  EXPECT_EQ(columns[13], "breaks_unconverged");
+  EXPECT_EQ(columns[14], "breaks_waiting");
+  EXPECT_EQ(columns[15], "time_step");
+  EXPECT_EQ(columns[19], "friction_dissipation");
+  EXPECT_EQ(columns[20], "breakage_dissipation");
   EXPECT_EQ(columns.back(), "phase");
 }
 
@@ -48,10 +55,10 @@ TEST(RunFileSeries, RowsAppendedAndFlushedReadBackAfterReopening) {
     EXPECT_TRUE(fs::exists(directory / "run.h5"));
     EXPECT_TRUE(fs::exists(directory / "run.xmf"));
     for (size_t row = 0; row < 10; ++row)
-      run.append_row(make_row(20, row));
+      run.append_row(make_row(default_width, row));
     EXPECT_EQ(run.series_rows(), 10u);
     // Buffered rows are visible to the writer before they reach the file.
-    EXPECT_EQ(run.read_series("friction")[9], make_row(20, 9)[2]);
+    EXPECT_EQ(run.read_series("friction")[9], make_row(default_width, 9)[2]);
     run.close();
   }
   RunFile run = RunFile::open(directory, Access::read_only);
@@ -59,11 +66,11 @@ TEST(RunFileSeries, RowsAppendedAndFlushedReadBackAfterReopening) {
   EXPECT_EQ(run.series_columns(), default_series_columns());
   EXPECT_EQ(run.config(), small_settings().config);
   ASSERT_EQ(run.series_rows(), 10u);
-  for (size_t c = 0; c < 20; ++c) {
+  for (size_t c = 0; c < default_width; ++c) {
     const std::vector<double> column = run.read_series(run.series_columns()[c]);
     ASSERT_EQ(column.size(), 10u);
     for (size_t row = 0; row < 10; ++row)
-      EXPECT_EQ(column[row], make_row(20, row)[c]);
+      EXPECT_EQ(column[row], make_row(default_width, row)[c]);
   }
 }
 
@@ -139,7 +146,7 @@ TEST(RunFileSeries, ResumeTruncatesAndContinues) {
   {
     RunFile run = RunFile::create(scratch.path(), small_settings());
     for (size_t row = 0; row < 50; ++row)
-      run.append_row(make_row(20, row));
+      run.append_row(make_row(default_width, row));
   }
   {
     // The last checkpoint was taken after row 30.
@@ -149,7 +156,7 @@ TEST(RunFileSeries, ResumeTruncatesAndContinues) {
     EXPECT_EQ(run.series_rows(), 30u);
     EXPECT_THROW(run.truncate_series(31), OutputError);
     for (size_t row = 30; row < 40; ++row)
-      run.append_row(make_row(20, 1000 + row));
+      run.append_row(make_row(default_width, 1000 + row));
   }
   RunFile run = RunFile::open(scratch.path(), Access::read_only);
   const std::vector<double> time = run.read_series("time");
@@ -163,7 +170,7 @@ TEST(RunFileSeries, ReadOnlyRefusesWrites) {
   ScratchDirectory scratch;
   RunFile::create(scratch.path(), small_settings()).close();
   RunFile run = RunFile::open(scratch.path(), Access::read_only);
-  EXPECT_THROW(run.append_row(make_row(20, 0)), OutputError);
+  EXPECT_THROW(run.append_row(make_row(default_width, 0)), OutputError);
   EXPECT_THROW(run.truncate_series(0), OutputError);
   EXPECT_THROW(run.append_breakage(BreakageEvent{}), OutputError);
 }
@@ -241,11 +248,11 @@ TEST(RunFileCrash, ReopenedFileHasExactlyTheFlushedRows) {
   const int status = in_dying_child([&] {
     RunFile run = RunFile::create(scratch.path(), small_settings());
     for (size_t row = 0; row < 10; ++row)
-      run.append_row(make_row(20, row));
+      run.append_row(make_row(default_width, row));
     run.append_breakage(make_event(0));
     run.flush();
     for (size_t row = 10; row < 17; ++row)
-      run.append_row(make_row(20, row));
+      run.append_row(make_row(default_width, row));
     run.append_breakage(make_event(1));
     ::_exit(0);
   });
@@ -264,10 +271,10 @@ TEST(RunFileCrash, AutomaticFlushesAndSnapshotsSurviveToo) {
     settings.chunk_rows = 8;
     RunFile run = RunFile::create(scratch.path(), settings);
     for (size_t row = 0; row < 20; ++row)
-      run.append_row(make_row(20, row));  // flushed at 8, 16
-    run.write_snapshot(snapshot.view());  // flushes rows 16–19 with it
+      run.append_row(make_row(default_width, row));  // flushed at 8, 16
+    run.write_snapshot(snapshot.view());             // flushes rows 16–19 with it
     for (size_t row = 20; row < 23; ++row)
-      run.append_row(make_row(20, row));
+      run.append_row(make_row(default_width, row));
     ::_exit(0);
   });
   ASSERT_EQ(status, 0);
@@ -280,7 +287,7 @@ TEST(RunFileCrash, AutomaticFlushesAndSnapshotsSurviveToo) {
   // And the crashed file resumes: the last checkpoint was at row 16.
   RunFile run = RunFile::open(scratch.path(), Access::append);
   run.rewind(16, 0, snapshot.step - 1);
-  run.append_row(make_row(20, 99));
+  run.append_row(make_row(default_width, 99));
   run.close();
   RunFile reopened = RunFile::open(scratch.path(), Access::read_only);
   EXPECT_EQ(reopened.series_rows(), 17u);
@@ -304,7 +311,7 @@ TEST(RunFileCrash, KilledDuringFlushesKeepsEarlierRowsOrSaysItIsDamaged) {
       try {
         RunFile run = RunFile::create(scratch.path() / "run", small_settings());
         for (size_t row = 0;; ++row) {
-          run.append_row(make_row(20, row));
+          run.append_row(make_row(default_width, row));
           if (row % 100 == 99) run.flush();
           if (row == 99) std::ofstream(ready).put('1');
         }
@@ -326,14 +333,15 @@ TEST(RunFileCrash, KilledDuringFlushesKeepsEarlierRowsOrSaysItIsDamaged) {
       ASSERT_GE(rows, 100u);
       EXPECT_EQ(rows % 100, 0u) << "trial " << trial;
       bool last_flush_exact = true;
-      for (size_t c = 0; c < 20; ++c) {
+      for (size_t c = 0; c < default_width; ++c) {
         const std::vector<double> column = run.read_series(run.series_columns()[c]);
         ASSERT_EQ(column.size(), rows);
         for (size_t row = 0; row < rows; ++row) {
           if (row + 100 >= rows) {
-            last_flush_exact = last_flush_exact && column[row] == make_row(20, row)[c];
+            last_flush_exact = last_flush_exact && column[row] == make_row(default_width, row)[c];
           } else {
-            ASSERT_EQ(column[row], make_row(20, row)[c]) << "row " << row << " column " << c;
+            ASSERT_EQ(column[row], make_row(default_width, row)[c])
+                << "row " << row << " column " << c;
           }
         }
       }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -47,6 +48,15 @@ TEST(BreakageRun, KilledAndResumedWithBreakageIsBitwiseIdentical) {
   const output::RunFile file = output::RunFile::open(reference, output::Access::read_only);
   ASSERT_GT(file.read_series("broken").back(), 0.0) << "no grain broke; the test needs some";
   ASSERT_GT(file.breakage_events(), 0u);
+  // The pass's counters: given up and unconverged summed, waiting at the last pass.
+  const std::vector<std::string>& columns = file.series_columns();
+  for (const std::string column : {"breaks_given_up", "breaks_unconverged", "breaks_waiting"}) {
+    ASSERT_NE(std::find(columns.begin(), columns.end(), column), columns.end()) << column;
+    for (const double value : file.read_series(column))
+      EXPECT_GE(value, 0.0) << column;
+  }
+  const std::vector<double> given_up = file.read_series("breaks_given_up");
+  EXPECT_TRUE(std::is_sorted(given_up.begin(), given_up.end())) << "breaks_given_up decreased";
 
   const std::filesystem::path directory = fresh_directory("gouge-breakage-killed") / "run";
   const std::vector<std::string> arguments =

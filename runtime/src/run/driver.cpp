@@ -141,6 +141,9 @@ SeriesContext Run::series_context() const {
   context.shear_start_displacement = state_.shear_start_displacement;
   context.area = plate_area(config_);
   context.broken = state_.broken;
+  context.breaks_given_up = state_.breaks_given_up;
+  context.breaks_unconverged = state_.breaks_unconverged;
+  context.breaks_waiting = state_.breaks_waiting;
   context.breakage_dissipation = state_.breakage_dissipation;
   return context;
 }

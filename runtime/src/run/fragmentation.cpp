@@ -62,6 +62,10 @@ breakage::PassResult Fragmentation::run(Simulation& simulation, RunState& state,
   const double elastic_before = simulation.elastic_energy();
   breakage::PassResult result =
       breakage::breakage_pass(simulation, settings_, state.random, buffers_);
+  // Counted at every pass, also one that broke nothing.
+  state.breaks_given_up += result.given_up;
+  state.breaks_unconverged += result.unconverged;
+  state.breaks_waiting = result.waiting;
   if (result.broken.empty()) return result;
   // The new particles' neighbours and forces now, as the next step would make
   // them first: snapshots and observables at this step then see the new state.

@@ -34,8 +34,10 @@ class Fragmentation {
   bool due(const Simulation& simulation, const RunState& state) const;
   // Runs the pass, appends its events to the run file and counts them in the
   // state (broken, breakage_events, breakage_dissipation: the kinetic and
-  // elastic energy before minus after). Leaves the neighbour list rebuilt and
-  // the forces computed for the new particles.
+  // elastic energy before minus after; at every pass, also one that breaks
+  // nothing, breaks_given_up and breaks_unconverged summed and breaks_waiting
+  // set to this pass's count). Leaves the neighbour list rebuilt and the
+  // forces computed for the new particles.
   breakage::PassResult run(Simulation& simulation, RunState& state, output::RunFile& file);
   // The time step for the particles present now, s.
   double time_step(const Simulation& simulation, const RunState& state) const;

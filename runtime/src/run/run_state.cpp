@@ -26,6 +26,9 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
     checkpoint.put_scalar("run/series_rows", run.series_rows);
     checkpoint.put_scalar("run/breakage_events", run.breakage_events);
     checkpoint.put_scalar("run/broken", run.broken);
+    checkpoint.put_scalar("run/breaks_given_up", run.breaks_given_up);
+    checkpoint.put_scalar("run/breaks_unconverged", run.breaks_unconverged);
+    checkpoint.put_scalar("run/breaks_waiting", run.breaks_waiting);
     checkpoint.put_scalar("run/breakage_dissipation", run.breakage_dissipation);
     checkpoint.put_scalar("run/reference_radius", run.reference_radius);
     checkpoint.put_string("run/random", random.str());
@@ -47,6 +50,9 @@ RunCheckpoint read_run_checkpoint(const std::filesystem::path& path) {
   run.series_rows = checkpoint.get_scalar<std::int64_t>("run/series_rows");
   run.breakage_events = checkpoint.get_scalar<std::int64_t>("run/breakage_events");
   run.broken = checkpoint.get_scalar<std::int64_t>("run/broken");
+  run.breaks_given_up = checkpoint.get_scalar<std::int64_t>("run/breaks_given_up");
+  run.breaks_unconverged = checkpoint.get_scalar<std::int64_t>("run/breaks_unconverged");
+  run.breaks_waiting = checkpoint.get_scalar<std::int64_t>("run/breaks_waiting");
   run.breakage_dissipation = checkpoint.get_scalar<double>("run/breakage_dissipation");
   run.reference_radius = checkpoint.get_scalar<double>("run/reference_radius");
   std::istringstream random(checkpoint.get_string("run/random"));

@@ -24,6 +24,9 @@ struct RunState {
   std::int64_t series_rows = 0;           // rows written to the series
   std::int64_t breakage_events = 0;       // events written
   std::int64_t broken = 0;                // grains broken so far
+  std::int64_t breaks_given_up = 0;       // breaks given up so far: they would add energy
+  std::int64_t breaks_unconverged = 0;    // breaks taken so far, projection not converged
+  std::int64_t breaks_waiting = 0;        // grains waiting at the last pass (not cumulative)
   double breakage_dissipation = 0.0;      // J, kinetic + elastic energy the passes removed
   double reference_radius = 0.0;          // m, the smallest grain at the start (the dt scale)
   std::mt19937_64 random;                 // every draw after the sample's (breakage)

@@ -51,6 +51,9 @@ SeriesSample sample_series(const Simulation& simulation, const SeriesContext& co
   sample.contacts = contact_statistics(simulation);
   sample.grains = grain_count(simulation);
   sample.broken = context.broken;
+  sample.breaks_given_up = context.breaks_given_up;
+  sample.breaks_unconverged = context.breaks_unconverged;
+  sample.breaks_waiting = context.breaks_waiting;
   sample.breakage_dissipation = context.breakage_dissipation;
   sample.time_step = simulation.settings().time_step;
   sample.step = simulation.step_count();
@@ -88,6 +91,12 @@ std::vector<double> series_row(const SeriesSample& sample,
       value = static_cast<double>(sample.grains);
     else if (column == "broken")
       value = static_cast<double>(sample.broken);
+    else if (column == "breaks_given_up")
+      value = static_cast<double>(sample.breaks_given_up);
+    else if (column == "breaks_unconverged")
+      value = static_cast<double>(sample.breaks_unconverged);
+    else if (column == "breaks_waiting")
+      value = static_cast<double>(sample.breaks_waiting);
     else if (column == "time_step")
       value = sample.time_step;
     else if (column == "plate_work")

@@ -20,6 +20,9 @@ struct SeriesContext {
   double shear_start_displacement = 0.0;  // m, bottom plate's x displacement when shear began
   double area = 0.0;                      // m², the plates' nominal area (length × width)
   std::int64_t broken = 0;                // grains broken so far
+  std::int64_t breaks_given_up = 0;       // breaks given up so far
+  std::int64_t breaks_unconverged = 0;    // breaks taken so far without a converged projection
+  std::int64_t breaks_waiting = 0;        // grains waiting for a retry at the last pass
   double breakage_dissipation = 0.0;      // J, kinetic + elastic energy the breakage passes removed
 };
 
@@ -44,6 +47,7 @@ struct SeriesSample {
   double kinetic_energy = 0.0, elastic_energy = 0.0;  // J
   ContactStatistics contacts;
   std::int64_t grains = 0, broken = 0;
+  std::int64_t breaks_given_up = 0, breaks_unconverged = 0, breaks_waiting = 0;
   double time_step = 0.0;             // s
   EnergyBudget budget;                // J, since the start of the run (or the modulus switch)
   double breakage_dissipation = 0.0;  // J

@@ -9,7 +9,8 @@
 //      apart. The break is taken if the neighbourhood's elastic energy (as the
 //      kernel counts it: Hertz and tangential springs) is then not above what
 //      it was with the parent; otherwise it is given up and the grain stays
-//      whole (it may break at a later check, with another orientation).
+//      whole (it may break at a later check, with another orientation, once
+//      its q has risen past the q of the failed try: refused_field).
 // It is sparse: the particle stress is one pass over the contacts, and
 // everything else touches only the candidates and their neighbourhoods.
 // Afterwards the simulation has new particles and must rebuild its neighbour
@@ -34,6 +35,10 @@ namespace gouge::breakage {
 // The per-particle fields the pass reads and writes (ParticleStore::add_field).
 inline constexpr const char* strength_field = "strength";      // q0, Pa; inf: unbreakable
 inline constexpr const char* generation_field = "generation";  // 0: an original grain
+// q at which the grain's last break was given up, Pa (0: never). The grain is
+// tried again only once its q has risen past it: retried at the same load it
+// would most likely fail again, and each try costs a relaxation.
+inline constexpr const char* refused_field = "refused_q";
 
 struct BreakageSettings {
   WeibullLaw law;
@@ -60,6 +65,7 @@ struct PassResult {
   std::int64_t given_up = 0;     // breaks given up: they would have added elastic energy
   std::int64_t unconverged = 0;  // breaks taken although the overlap projection did not converge
   std::int64_t too_small = 0;    // grains that reached q0 below min_diameter
+  std::int64_t waiting = 0;      // grains that reached q0 but not the q their last try failed at
 };
 
 // Buffers kept between passes, so a pass allocates little.

@@ -33,8 +33,17 @@
 namespace gouge::breakage {
 
 // dx folded onto the minimum image of a period (0: not periodic), m.
+// Positions stay within about a period of each other, so one shift nearly
+// always does; std::round (a library call on baseline x86-64) is the rare
+// fallback.
 inline double minimum_image(double dx, double period) {
-  return period > 0.0 ? dx - period * std::round(dx / period) : dx;
+  if (!(period > 0.0)) return dx;
+  const double half = 0.5 * period;
+  if (dx > half)
+    dx -= period;
+  else if (dx < -half)
+    dx += period;
+  return std::abs(dx) <= half ? dx : dx - period * std::round(dx / period);
 }
 
 // A planar wall: n·x ≥ offset + r keeps a sphere of radius r off it.
@@ -80,15 +89,28 @@ OverlapRecord overlaps_before(const Cluster& cluster);
 // has not converged, a descent of the neighbourhood's Hertz energy
 // (minimise_energy), which spreads what is left of the fragments' overlaps
 // over many contacts instead of leaving it on a few.
+// With a target_energy (J), the descent stops as soon as the cluster's Hertz
+// energy (hertz_energy) is at most that: the pass gives the parent's
+// neighbourhood energy, so a break takes no more energy from the packing
+// than it must (and costs fewer steps).
 RelaxationResult relax_overlaps(Cluster& cluster, const OverlapRecord& before,
-                                const RelaxationSettings& settings, std::mt19937_64& random);
+                                const RelaxationSettings& settings, std::mt19937_64& random,
+                                double target_energy = 0.0);
 
-// Moves the movable entries down the Hertz energy: Jacobi-preconditioned
-// steps x_a += β F_a / K_a (F_a the Hertz force on a, K_a the sum of its
-// contacts' stiffnesses 2 E* √(R* δ)), β halved whenever a step would raise
-// the energy; stops when no entry moves by more than `resolution` (m) or after
-// `iterations` steps. Returns the steps taken.
-std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t iterations);
+// Moves the movable entries down the Hertz energy by FIRE (Bitzek et al.
+// 2006): damped dynamics with unit-free masses K_a (the sum of a's contact
+// stiffnesses 2 E* √(R* δ) at the start), the velocity turned towards the
+// force and zeroed whenever it points uphill. Stops when no entry's Jacobi
+// displacement F_a/K_a exceeds `resolution` (m), when the best energy has
+// fallen by less than 0.1% over 30 steps, or after `iterations` steps; leaves
+// the cluster at the lowest energy it met. Returns the steps taken.
+// Stops early, too, once the energy is at most target_energy (J).
+std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t iterations,
+                             double target_energy = 0.0);
+
+// The Hertz normal energy of the cluster's contacts with at least one movable
+// entry, Σ (8/15) E* √R* δ^(5/2) (walls: R* = r), J: what the descent lowers.
+double hertz_energy(const Cluster& cluster);
 // The steps the descent may take within relax_overlaps.
 std::int64_t descent_iterations(const RelaxationSettings& settings);
 
