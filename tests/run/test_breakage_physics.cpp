@@ -7,7 +7,10 @@
 // The paper's rise of friction with breakage is a long-term effect (it grows
 // over 0.6 s as the fragments, with friction 0.9, accumulate); in these 3 ms
 // after the onset the first wave of breaks releases the load and friction
-// falls, so it is reported here, not asserted.
+// falls, so it is reported here, not asserted. jobs/sweep-friction-rise.toml
+// measures it on the same kind of layer over 30 ms (too long for CI): over
+// 18–30 ms of shear, friction 0.389 ± 0.007 at 25 MPa against 0.349 ± 0.006
+// for unbreakable grains.
 
 #include <gtest/gtest.h>
 
