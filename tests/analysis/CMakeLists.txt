@@ -29,4 +29,4 @@ target_compile_definitions(gouge-analyze-tests PRIVATE GOUGE_EXECUTABLE="$<TARGE
 add_dependencies(gouge-analyze-tests gouge)
 gouge_warnings(gouge-analyze-tests)
 add_test(NAME gouge-analyze-tests COMMAND gouge-analyze-tests)
-set_tests_properties(gouge-analyze-tests PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(gouge-analyze-tests PROPERTIES LABELS integration TIMEOUT 900 COST 500)

@@ -26,4 +26,4 @@ target_compile_definitions(gouge-sweep-tests PRIVATE GOUGE_EXECUTABLE="$<TARGET_
 add_dependencies(gouge-sweep-tests gouge)
 gouge_warnings(gouge-sweep-tests)
 add_test(NAME gouge-sweep-tests COMMAND gouge-sweep-tests)
-set_tests_properties(gouge-sweep-tests PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(gouge-sweep-tests PROPERTIES LABELS integration TIMEOUT 900 COST 500)

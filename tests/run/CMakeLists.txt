@@ -22,4 +22,7 @@ gouge_warnings(gouge-run-integration)
 
 include(GoogleTest)
 gtest_discover_tests(gouge-run-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
-gtest_discover_tests(gouge-run-integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS run TIMEOUT 900)
+# COST: ctest -j starts the costliest tests first; two of these take minutes (the sheared layer's
+# physics and breakage against q_crit = inf), and started last they were the suite's tail.
+gtest_discover_tests(gouge-run-integration DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS run TIMEOUT 900 COST 1000)

@@ -21,4 +21,5 @@ add_test(NAME gouge-slurm-tests COMMAND gouge-slurm-tests)
 set_tests_properties(gouge-slurm-tests PROPERTIES
   LABELS "integration;slurm"
   TIMEOUT 1500
+  COST 500
   SKIP_REGULAR_EXPRESSION "gouge-slurm-tests: every test skipped: ")
