@@ -157,6 +157,18 @@ void gouge_run_shear8k(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(state.range(0));
 }
 
+// The paper's breakage law for the shear8k grains at q_crit = MPa (0: inf):
+// Weibull m = 2.17, d0 = 250 µm; grains below 70 µm do not break.
+gouge::breakage::BreakageSettings shear8k_breakage(std::int64_t critical_strength_MPa) {
+  gouge::breakage::BreakageSettings settings;
+  settings.law = {
+      critical_strength_MPa > 0 ? static_cast<double>(critical_strength_MPa) * 1e6 : INFINITY, 2.17,
+      250e-6};
+  settings.min_diameter = 70e-6;
+  settings.fragment_material = 0;
+  return settings;
+}
+
 // The breakage pass on shear8k after 200 steps of shear, from the same state
 // every iteration (restored outside the timing), with grain strengths from
 // q_crit = range(0) MPa (0: inf, the cost of only computing the stresses).
@@ -167,11 +179,7 @@ void breakage_pass_shear8k(benchmark::State& state) {
   options.threads = static_cast<int>(state.range(1));
   options.track_energy = true;
   auto simulation = gouge::bench::make_shear8k(options);
-  gouge::breakage::BreakageSettings settings;
-  settings.law = {state.range(0) > 0 ? static_cast<double>(state.range(0)) * 1e6 : INFINITY, 2.17,
-                  250e-6};
-  settings.min_diameter = 70e-6;
-  settings.fragment_material = 0;
+  const gouge::breakage::BreakageSettings settings = shear8k_breakage(state.range(0));
   std::mt19937_64 random(1);
   gouge::breakage::assign_strengths(*simulation, settings.law, random);
   simulation->run(200);
@@ -210,10 +218,7 @@ void breakage_run_shear8k(benchmark::State& state) {
   gouge::bench::Shear8kOptions options;
   options.threads = static_cast<int>(state.range(1));
   options.track_energy = true;
-  gouge::breakage::BreakageSettings settings;
-  settings.law = {static_cast<double>(state.range(0)) * 1e6, 2.17, 250e-6};
-  settings.min_diameter = 70e-6;
-  settings.fragment_material = 0;
+  const gouge::breakage::BreakageSettings settings = shear8k_breakage(state.range(0));
   double step_seconds = 0.0, pass_seconds = 0.0, first_pass = 0.0, broken = 0.0, given_up = 0.0;
   std::int64_t grain_steps = 0;
   for (auto _ : state) {
@@ -223,15 +228,16 @@ void breakage_run_shear8k(benchmark::State& state) {
     gouge::breakage::PassBuffers buffers;
     double elapsed = 0.0;
     for (int pass = 0; pass < passes; ++pass) {
-      auto started = std::chrono::steady_clock::now();
+      const auto seconds = [](auto&& work) {
+        const auto started = std::chrono::steady_clock::now();
+        work();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      };
       grain_steps += interval * static_cast<std::int64_t>(grain_count(*simulation));
-      simulation->run(interval);
-      const double stepping =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      started = std::chrono::steady_clock::now();
-      const auto result = gouge::breakage::breakage_pass(*simulation, settings, random, buffers);
-      const double checking =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double stepping = seconds([&] { simulation->run(interval); });
+      gouge::breakage::PassResult result;
+      const double checking = seconds(
+          [&] { result = gouge::breakage::breakage_pass(*simulation, settings, random, buffers); });
       step_seconds += stepping;
       pass_seconds += checking;
       if (pass == 0) first_pass += checking;

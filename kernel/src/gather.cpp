@@ -94,10 +94,6 @@ struct WallEnergy {
   torque[2] += lever * out.torque_z;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 void Simulation::gather_and_finish(bool finish_step) {
@@ -208,7 +204,7 @@ void Simulation::gather_and_finish(bool finish_step) {
       store(q, force, torque);
     }
   });
-  times_.gather += seconds_since(start);
+  times_.gather += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace gouge

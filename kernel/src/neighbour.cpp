@@ -144,10 +144,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   const double half_length = 0.5 * length;
   // Calls visit(j, shift_x) for every partner j > i of particle i within reach.
   const auto for_each_partner = [&](std::size_t i, auto&& visit) {
-    const int own = cell[i];
-    const int cz = own % grid.count_z;
-    const int cy = (own / grid.count_z) % grid.count_y;
-    const int cx = own / (grid.count_z * grid.count_y);
+    const auto [cx, cy, cz] = grid.coordinates(cell[i]);
     const double xi = particles.position_x[i], yi = particles.position_y[i],
                  zi = particles.position_z[i];
     const double ri = particles.radius[i];

@@ -2,6 +2,7 @@
 // Neighbour search: a cell list sized to the largest contact distance plus the
 // skin, particles sorted by cell for locality, and the half list built from it.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct CellGrid {
   // slabs along x, the longest axis of a shear layer, so the threads' slices
   // (Simulation::assign_slices) share only the small y–z faces between slabs.
   int index(int cx, int cy, int cz) const { return (cx * count_y + cy) * count_z + cz; }
+  // The inverse of index: {cx, cy, cz}.
+  std::array<int, 3> coordinates(int cell) const {
+    return {cell / (count_z * count_y), (cell / count_z) % count_y, cell % count_z};
+  }
 };
 
 // A grid whose cells are at least `cutoff` wide in every direction and, in a
