@@ -36,3 +36,10 @@ add_subdirectory(run)
 add_subdirectory(analysis)
 add_subdirectory(jobs)
 add_subdirectory(slurm)
+
+# The programs behind the tests labelled "unit": what the sanitizer run builds
+# (`cmake --build <dir> --target gouge-unit-test-programs`), leaving out the
+# `gouge` command and the integration tests it never runs.
+add_custom_target(gouge-unit-test-programs)
+add_dependencies(gouge-unit-test-programs gouge-unit-tests gouge-output-tests gouge-config-tests
+  gouge-sample-tests gouge-breakage-tests gouge-run-tests gouge-analysis-tests gouge-jobs-tests)

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
-#include <unordered_map>
 
 #include "gouge/breakage/fragments.hpp"
 #include "gouge/breakage/random.hpp"
@@ -67,22 +66,25 @@ struct PendingFragment {
 // each entry's material and, for the pairs the kernel holds, their springs.
 struct EnergyContext {
   const Simulation* simulation = nullptr;
-  std::unordered_map<std::uint64_t, std::size_t> pair_of;  // i·n + j (i < j) → kernel pair
   std::size_t particles = 0;
 };
 
 EnergyContext energy_context(const Simulation& simulation) {
-  EnergyContext context;
-  context.simulation = &simulation;
-  context.particles = simulation.particles().size();
-  const PairList& pairs = simulation.pairs();
-  context.pair_of.reserve(pairs.count);
-  for (std::size_t k = 0; k < pairs.count; ++k) {
-    const auto i = static_cast<std::uint64_t>(std::min(pairs.first[k], pairs.second[k]));
-    const auto j = static_cast<std::uint64_t>(std::max(pairs.first[k], pairs.second[k]));
-    context.pair_of.emplace(i * context.particles + j, k);
+  return {&simulation, simulation.particles().size()};
+}
+
+// The kernel's pair of particles i < j, or pairs.count when the list has none:
+// a scan of i's gather entries, whose pairs with i first come first (pairs.hpp).
+// It replaced a hash map of every pair, which each pass built anew and whose
+// look-ups missed the cache (perf: most of the energy test's time).
+std::size_t find_pair(const PairList& pairs, std::size_t i, std::size_t j) {
+  for (std::uint32_t m = pairs.gather_begin[i]; m < pairs.gather_begin[i + 1]; ++m) {
+    const std::uint32_t entry = pairs.gather_entries[m];
+    if ((entry & 1u) != 0) break;  // the entries where i is second follow
+    const std::size_t k = entry >> 1;
+    if (static_cast<std::size_t>(pairs.second[k]) == j) return k;
   }
-  return context;
+  return pairs.count;
 }
 
 // The elastic energy the kernel would count (contact_elastic_energy: Hertz
@@ -99,33 +101,47 @@ double neighbourhood_energy(const EnergyContext& context, const Cluster& cluster
   const ParticleStore& particles = simulation.particles();
   const std::size_t n = cluster.position.size();
   double energy = 0.0;
+  // Each pair with a movable entry once, in the order (a, b) with a < b; the
+  // fixed entries (most of a neighbourhood) meet only the movable ones after them.
+  const auto add_pair = [&](std::size_t a, std::size_t b) {
+    const double contact = cluster.radius[a] + cluster.radius[b];
+    // Three numbers, not an Eigen vector changed in x (relaxation.cpp,
+    // Separation); y and z first (no image): most pairs here are apart.
+    const Eigen::Vector3d& pa = cluster.position[a];
+    const Eigen::Vector3d& pb = cluster.position[b];
+    const double dy = pb.y() - pa.y(), dz = pb.z() - pa.z();
+    if (std::abs(dy) >= contact || std::abs(dz) >= contact) return;
+    const double dx = minimum_image(pb.x() - pa.x(), cluster.period_x);
+    const double distance_squared = dx * dx + dy * dy + dz * dz;
+    if (distance_squared >= contact * contact) return;
+    const double overlap = contact - std::sqrt(distance_squared);
+    TangentialSpring<double> spring{0.0, 0.0, 0.0};
+    ContactCoefficients<double> k;
+    const std::size_t i = std::min(original[a], original[b]),
+                      j = std::max(original[a], original[b]);
+    const std::size_t p = j < context.particles ? find_pair(pairs, i, j) : pairs.count;
+    if (p < pairs.count) {
+      spring = {pairs.spring_x[p], pairs.spring_y[p], pairs.spring_z[p]};
+      k.stiffness = pairs.stiffness[p];
+      k.tangential_stiffness_ratio = pairs.tangential_stiffness_ratio[p];
+    } else {
+      // Inverse masses do not enter the stored energy; 1 keeps m* finite.
+      k = pair_coefficients(materials.pair(material[a], material[b]), cluster.radius[a],
+                            cluster.radius[b], 1.0, 1.0);
+    }
+    const ContactEnergy<double> e = contact_elastic_energy(k, overlap, spring);
+    energy += e.normal + e.tangential;
+  };
+  std::vector<std::size_t> movable;
+  for (std::size_t a = 0; a < n; ++a)
+    if (cluster.movable[a]) movable.push_back(a);
   for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t b = a + 1; b < n; ++b) {
-      if (!cluster.movable[a] && !cluster.movable[b]) continue;
-      Eigen::Vector3d d = cluster.position[b] - cluster.position[a];
-      d.x() = minimum_image(d.x(), cluster.period_x);
-      const double contact = cluster.radius[a] + cluster.radius[b];
-      const double distance_squared = d.squaredNorm();
-      if (distance_squared >= contact * contact) continue;
-      const double overlap = contact - std::sqrt(distance_squared);
-      TangentialSpring<double> spring{0.0, 0.0, 0.0};
-      ContactCoefficients<double> k;
-      const std::size_t i = std::min(original[a], original[b]),
-                        j = std::max(original[a], original[b]);
-      const auto found = j < context.particles ? context.pair_of.find(i * context.particles + j)
-                                               : context.pair_of.end();
-      if (found != context.pair_of.end()) {
-        const std::size_t p = found->second;
-        spring = {pairs.spring_x[p], pairs.spring_y[p], pairs.spring_z[p]};
-        k.stiffness = pairs.stiffness[p];
-        k.tangential_stiffness_ratio = pairs.tangential_stiffness_ratio[p];
-      } else {
-        // Inverse masses do not enter the stored energy; 1 keeps m* finite.
-        k = pair_coefficients(materials.pair(material[a], material[b]), cluster.radius[a],
-                              cluster.radius[b], 1.0, 1.0);
-      }
-      const ContactEnergy<double> e = contact_elastic_energy(k, overlap, spring);
-      energy += e.normal + e.tangential;
+    if (cluster.movable[a]) {
+      for (std::size_t b = a + 1; b < n; ++b)
+        add_pair(a, b);
+    } else {
+      for (auto b = std::upper_bound(movable.begin(), movable.end(), a); b != movable.end(); ++b)
+        add_pair(a, *b);
     }
   }
   const std::vector<PlanarWall>& walls = simulation.walls();
@@ -244,11 +260,14 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     std::vector<int> material;
     for (std::size_t q = 0; q < working.position.size(); ++q) {
       if (q == c || !working.alive[q]) continue;
-      Eigen::Vector3d d = working.position[q] - centre;
-      d.x() = minimum_image(d.x(), period);
+      const Eigen::Vector3d& position = working.position[q];
       const double reach = fragment_reach * radius + working.radius[q];
-      const double distance = d.norm();
-      if (distance >= reach + 4.0 * largest_radius) continue;
+      const double farthest = reach + 4.0 * largest_radius;
+      const double dy = position.y() - centre.y(), dz = position.z() - centre.z();
+      if (std::abs(dy) >= farthest || std::abs(dz) >= farthest) continue;  // y, z: no image
+      const double dx = minimum_image(position.x() - centre.x(), period);
+      const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (distance >= farthest) continue;
       members.push_back(q);
       original.push_back(q);
       material.push_back(q < n ? particles.material[q] : settings.fragment_material);

@@ -12,11 +12,30 @@ namespace gouge::breakage {
 
 namespace {
 
+// A separation x_b − x_a as three numbers. Built as an Eigen vector and then
+// changed in x (the image), it went through the stack as two stores and one
+// wider load, which stalls store forwarding: perf put a fifth of the descent's
+// time on the instruction after that load, and taking it out halved the cost
+// of a breakage pass (gouge-bench breakage_pass, shear8k at 25 MPa).
+struct Separation {
+  double x, y, z;  // m
+  double squared() const { return x * x + y * y + z * z; }
+};
+
 // x_b − x_a, the minimum image along a periodic x.
-Eigen::Vector3d separation(const Cluster& cluster, std::size_t a, std::size_t b) {
-  Eigen::Vector3d d = cluster.position[b] - cluster.position[a];
-  d.x() = minimum_image(d.x(), cluster.period_x);
-  return d;
+Separation separation(const Cluster& cluster, std::size_t a, std::size_t b) {
+  const Eigen::Vector3d& p = cluster.position[a];
+  const Eigen::Vector3d& q = cluster.position[b];
+  return {minimum_image(q.x() - p.x(), cluster.period_x), q.y() - p.y(), q.z() - p.z()};
+}
+
+// Whether a and b are farther apart than `reach` along y or z alone (the
+// open axes, no image): a cheap first test that rejects most of a
+// neighbourhood's pairs before the periodic image and the square root.
+bool apart_across_y_or_z(const Cluster& cluster, std::size_t a, std::size_t b, double reach) {
+  const Eigen::Vector3d& p = cluster.position[a];
+  const Eigen::Vector3d& q = cluster.position[b];
+  return std::abs(q.y() - p.y()) >= reach || std::abs(q.z() - p.z()) >= reach;
 }
 
 double wall_overlap(const Cluster& cluster, std::size_t a, const RelaxationWall& wall) {
@@ -33,7 +52,8 @@ OverlapRecord overlaps_before(const Cluster& cluster) {
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
       const double contact = cluster.radius[a] + cluster.radius[b];
-      const double distance_squared = separation(cluster, a, b).squaredNorm();
+      if (apart_across_y_or_z(cluster, a, b, contact)) continue;
+      const double distance_squared = separation(cluster, a, b).squared();
       if (distance_squared < contact * contact)
         record.pairs[a * n + b] = contact - std::sqrt(distance_squared);
     }
@@ -48,18 +68,23 @@ OverlapRecord overlaps_before(const Cluster& cluster) {
 
 namespace {
 
+double effective_radius(double a, double b) {
+  return a * b / (a + b);
+}
+
 // A pair of the cluster's Verlet list with what every sweep needs of it.
 struct ListedPair {
   std::size_t a = 0, b = 0;
-  double shift_x = 0.0;  // m, added to x_b − x_a: the minimum image when listed
-  double contact = 0.0;  // r_a + r_b, m
+  double shift_x = 0.0;           // m, added to x_b − x_a: the minimum image when listed
+  double contact = 0.0;           // r_a + r_b, m
+  double effective_radius = 0.0;  // R* = r_a r_b/(r_a + r_b), m
 };
 
 // x_b − x_a of a listed pair under its image.
-Eigen::Vector3d separation(const Cluster& cluster, const ListedPair& pair) {
-  Eigen::Vector3d d = cluster.position[pair.b] - cluster.position[pair.a];
-  d.x() += pair.shift_x;
-  return d;
+Separation separation(const Cluster& cluster, const ListedPair& pair) {
+  const Eigen::Vector3d& a = cluster.position[pair.a];
+  const Eigen::Vector3d& b = cluster.position[pair.b];
+  return {b.x() - a.x() + pair.shift_x, b.y() - a.y(), b.z() - a.z()};
 }
 
 // The pairs of the cluster that can touch while no particle has moved more
@@ -78,14 +103,16 @@ void list_pairs(const Cluster& cluster, double skin, std::vector<ListedPair>& pa
     if (!cluster.movable[a]) continue;
     for (std::size_t b = 0; b < n; ++b) {
       if (b == a || (b < a && cluster.movable[b])) continue;
+      if (apart_across_y_or_z(cluster, a, b, farthest)) continue;
       const double dx = cluster.position[b].x() - cluster.position[a].x();
       const double image = minimum_image(dx, cluster.period_x);
       if (std::abs(image) >= farthest) continue;
       // Stored with the lower index first, as the energy and the sweeps expect.
-      ListedPair pair = b > a ? ListedPair{a, b, image - dx, cluster.radius[a] + cluster.radius[b]}
-                              : ListedPair{b, a, dx - image, cluster.radius[a] + cluster.radius[b]};
+      const double ra = cluster.radius[a], rb = cluster.radius[b];
+      ListedPair pair = b > a ? ListedPair{a, b, image - dx, ra + rb, effective_radius(ra, rb)}
+                              : ListedPair{b, a, dx - image, ra + rb, effective_radius(rb, ra)};
       const double reach = pair.contact + skin;
-      if (separation(cluster, pair).squaredNorm() < reach * reach) pairs.push_back(pair);
+      if (separation(cluster, pair).squared() < reach * reach) pairs.push_back(pair);
     }
   }
 }
@@ -121,8 +148,8 @@ RelaxationResult relax_overlaps(Cluster& cluster, const OverlapRecord& before,
   for (result.iterations = 0; result.iterations < settings.max_iterations; ++result.iterations) {
     double largest = 0.0;
     for (const ListedPair& pair : pairs) {
-      const Eigen::Vector3d d = separation(cluster, pair);
-      const double distance_squared = d.squaredNorm();
+      const Separation d = separation(cluster, pair);
+      const double distance_squared = d.squared();
       if (distance_squared >= pair.contact * pair.contact) continue;  // apart: nothing to do
       const std::size_t a = pair.a, b = pair.b;
       const double distance = std::sqrt(distance_squared);
@@ -135,7 +162,8 @@ RelaxationResult relax_overlaps(Cluster& cluster, const OverlapRecord& before,
       // The disturbance: the push direction turned by up to about 3 degrees at
       // random, so that symmetric configurations cannot lock.
       Eigen::Vector3d direction =
-          distance > 0.0 ? Eigen::Vector3d(d / distance) : Eigen::Vector3d::UnitY();
+          distance > 0.0 ? Eigen::Vector3d(d.x / distance, d.y / distance, d.z / distance)
+                         : Eigen::Vector3d::UnitY();
       direction += 0.05 * Eigen::Vector3d{uniform_unit(random) - 0.5, uniform_unit(random) - 0.5,
                                           uniform_unit(random) - 0.5};
       direction.normalize();
@@ -180,14 +208,6 @@ RelaxationResult relax_overlaps(Cluster& cluster, const OverlapRecord& before,
   return result;
 }
 
-namespace {
-
-double effective_radius(double a, double b) {
-  return a * b / (a + b);
-}
-
-}  // namespace
-
 // The energy descent gets a third of the iteration budget: measured on a
 // 1000-grain layer at 10 MPa, it takes the acceptance from a few percent (the
 // projection alone) to about half of the breaks, and most of what it gains
@@ -198,24 +218,27 @@ std::int64_t descent_iterations(const RelaxationSettings& settings) {
 
 namespace {
 
-// Hertz energy and, when forces are given, each entry's force and stiffness sum.
+// Hertz energy and, when forces are given, each entry's force and, when
+// stiffnesses are given too, its contacts' stiffness sum.
 double hertz_terms(const Cluster& cluster, const std::vector<ListedPair>& pairs,
                    std::vector<Eigen::Vector3d>* force, std::vector<double>* stiffness) {
   const double modulus = cluster.effective_modulus;
   double energy = 0.0;
   for (const ListedPair& pair : pairs) {
-    const Eigen::Vector3d d = separation(cluster, pair);
-    const double distance_squared = d.squaredNorm();
+    const Separation d = separation(cluster, pair);
+    const double distance_squared = d.squared();
     if (distance_squared >= pair.contact * pair.contact || distance_squared == 0.0) continue;
     const std::size_t a = pair.a, b = pair.b;
     const double distance = std::sqrt(distance_squared);
     const double overlap = pair.contact - distance;
-    const double root = std::sqrt(effective_radius(cluster.radius[a], cluster.radius[b]) * overlap);
+    const double root = std::sqrt(pair.effective_radius * overlap);
     energy += 8.0 / 15.0 * modulus * root * overlap * overlap;
     if (force == nullptr) continue;
-    const Eigen::Vector3d push = (4.0 / 3.0 * modulus * root * overlap / distance) * d;  // on b
+    const double scale = 4.0 / 3.0 * modulus * root * overlap / distance;
+    const Eigen::Vector3d push(scale * d.x, scale * d.y, scale * d.z);  // on b
     (*force)[a] -= push;
     (*force)[b] += push;
+    if (stiffness == nullptr) continue;
     (*stiffness)[a] += 2.0 * modulus * root;
     (*stiffness)[b] += 2.0 * modulus * root;
   }
@@ -228,7 +251,7 @@ double hertz_terms(const Cluster& cluster, const std::vector<ListedPair>& pairs,
       energy += 8.0 / 15.0 * modulus * root * overlap * overlap;
       if (force == nullptr) continue;
       (*force)[a] += 4.0 / 3.0 * modulus * root * overlap * wall.normal;
-      (*stiffness)[a] += 2.0 * modulus * root;
+      if (stiffness != nullptr) (*stiffness)[a] += 2.0 * modulus * root;
     }
   }
   return energy;
@@ -268,13 +291,13 @@ std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t i
   list_pairs(cluster, skin, pairs);
   std::vector<Eigen::Vector3d> listed = cluster.position, best = cluster.position, force(n),
                                velocity(n, Eigen::Vector3d::Zero());
-  std::vector<double> stiffness(n), mass(n, 0.0);
-  const auto evaluate = [&] {
+  std::vector<double> stiffness(n, 0.0), mass(n, 0.0);
+  // The stiffness sums are needed once, for the masses.
+  const auto evaluate = [&](std::vector<double>* stiffness_sums) {
     std::fill(force.begin(), force.end(), Eigen::Vector3d::Zero());
-    std::fill(stiffness.begin(), stiffness.end(), 0.0);
-    return hertz_terms(cluster, pairs, &force, &stiffness);
+    return hertz_terms(cluster, pairs, &force, stiffness_sums);
   };
-  double energy = evaluate();
+  double energy = evaluate(&stiffness);
   if (energy <= target_energy) return 0;
   // Entries without contacts yet get the largest mass: they move only once pushed.
   const double heaviest = *std::max_element(stiffness.begin(), stiffness.end());
@@ -327,7 +350,7 @@ std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t i
       listed = cluster.position;
       list_pairs(cluster, skin, pairs);
     }
-    energy = evaluate();
+    energy = evaluate(nullptr);
     if (energy < best_energy) {
       best_energy = energy;
       best = cluster.position;
