@@ -75,6 +75,7 @@ ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoe
                                   TangentialSpring<Real>& spring, Real history_time_step,
                                   Mask touching) {
   using lane::abs;
+  using lane::any;
   using lane::max;
   using lane::select;
   using lane::sqrt;
@@ -117,17 +118,21 @@ ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoe
 
   // Sliding when the spring force k_t|ξ| exceeds μ|F_n|: F_t = −μ|F_n| ξ/|ξ|
   // with no damping term, and ξ is reset to −F_t/k_t = (μ|F_n|/(k_t|ξ|)) ξ.
+  // Compared squared, (k_t|ξ|)² > (μF_n)², so that the root and the division
+  // are paid only when some lane slides.
   const Real spring_squared = spring_x * spring_x + spring_y * spring_y + spring_z * spring_z;
-  const Real spring_force = tangential_stiffness * sqrt(spring_squared);
   const Real limit = k.friction * abs(normal_force);
-  const Mask sliding = spring_force > limit;
-  const Real scale = limit / max(spring_force, Real(1e-300));
-  tangential_x = select(sliding, -scale * tangential_stiffness * spring_x, tangential_x);
-  tangential_y = select(sliding, -scale * tangential_stiffness * spring_y, tangential_y);
-  tangential_z = select(sliding, -scale * tangential_stiffness * spring_z, tangential_z);
-  spring_x = select(sliding, scale * spring_x, spring_x);
-  spring_y = select(sliding, scale * spring_y, spring_y);
-  spring_z = select(sliding, scale * spring_z, spring_z);
+  const Mask sliding = tangential_stiffness * tangential_stiffness * spring_squared > limit * limit;
+  if (any(sliding)) {
+    const Real spring_force = tangential_stiffness * sqrt(spring_squared);
+    const Real scale = limit / max(spring_force, Real(1e-300));
+    tangential_x = select(sliding, -scale * tangential_stiffness * spring_x, tangential_x);
+    tangential_y = select(sliding, -scale * tangential_stiffness * spring_y, tangential_y);
+    tangential_z = select(sliding, -scale * tangential_stiffness * spring_z, tangential_z);
+    spring_x = select(sliding, scale * spring_x, spring_x);
+    spring_y = select(sliding, scale * spring_y, spring_y);
+    spring_z = select(sliding, scale * spring_z, spring_z);
+  }
 
   // Out of contact: no force and the spring is forgotten.
   spring.x = select(touching, spring_x, zero);

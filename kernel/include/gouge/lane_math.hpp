@@ -20,5 +20,8 @@ inline double abs(double value) {
 inline double max(double a, double b) {
   return a > b ? a : b;
 }
+inline bool any(bool condition) {
+  return condition;
+}
 
 }  // namespace gouge::lane
