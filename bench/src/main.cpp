@@ -227,12 +227,12 @@ void breakage_run_shear8k(benchmark::State& state) {
     gouge::breakage::assign_strengths(*simulation, settings.law, random);
     gouge::breakage::PassBuffers buffers;
     double elapsed = 0.0;
+    const auto seconds = [](auto&& work) {
+      const auto started = std::chrono::steady_clock::now();
+      work();
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    };
     for (int pass = 0; pass < passes; ++pass) {
-      const auto seconds = [](auto&& work) {
-        const auto started = std::chrono::steady_clock::now();
-        work();
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      };
       grain_steps += interval * static_cast<std::int64_t>(grain_count(*simulation));
       const double stepping = seconds([&] { simulation->run(interval); });
       gouge::breakage::PassResult result;

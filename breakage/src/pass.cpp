@@ -9,6 +9,7 @@
 #include <limits>
 #include <numeric>
 
+#include "cluster_geometry.hpp"
 #include "gouge/breakage/fragments.hpp"
 #include "gouge/breakage/random.hpp"
 #include "gouge/coefficients.hpp"
@@ -105,14 +106,8 @@ double neighbourhood_energy(const EnergyContext& context, const Cluster& cluster
   // fixed entries (most of a neighbourhood) meet only the movable ones after them.
   const auto add_pair = [&](std::size_t a, std::size_t b) {
     const double contact = cluster.radius[a] + cluster.radius[b];
-    // Three numbers, not an Eigen vector changed in x (relaxation.cpp,
-    // Separation); y and z first (no image): most pairs here are apart.
-    const Eigen::Vector3d& pa = cluster.position[a];
-    const Eigen::Vector3d& pb = cluster.position[b];
-    const double dy = pb.y() - pa.y(), dz = pb.z() - pa.z();
-    if (std::abs(dy) >= contact || std::abs(dz) >= contact) return;
-    const double dx = minimum_image(pb.x() - pa.x(), cluster.period_x);
-    const double distance_squared = dx * dx + dy * dy + dz * dz;
+    if (detail::apart_across_y_or_z(cluster, a, b, contact)) return;  // most pairs here
+    const double distance_squared = detail::separation(cluster, a, b).squared();
     if (distance_squared >= contact * contact) return;
     const double overlap = contact - std::sqrt(distance_squared);
     TangentialSpring<double> spring{0.0, 0.0, 0.0};

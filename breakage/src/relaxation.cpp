@@ -6,37 +6,16 @@
 #include <cmath>
 #include <limits>
 
+#include "cluster_geometry.hpp"
 #include "gouge/breakage/random.hpp"
 
 namespace gouge::breakage {
 
 namespace {
 
-// A separation x_b − x_a as three numbers. Built as an Eigen vector and then
-// changed in x (the image), it went through the stack as two stores and one
-// wider load, which stalls store forwarding: perf put a fifth of the descent's
-// time on the instruction after that load, and taking it out halved the cost
-// of a breakage pass (gouge-bench breakage_pass, shear8k at 25 MPa).
-struct Separation {
-  double x, y, z;  // m
-  double squared() const { return x * x + y * y + z * z; }
-};
-
-// x_b − x_a, the minimum image along a periodic x.
-Separation separation(const Cluster& cluster, std::size_t a, std::size_t b) {
-  const Eigen::Vector3d& p = cluster.position[a];
-  const Eigen::Vector3d& q = cluster.position[b];
-  return {minimum_image(q.x() - p.x(), cluster.period_x), q.y() - p.y(), q.z() - p.z()};
-}
-
-// Whether a and b are farther apart than `reach` along y or z alone (the
-// open axes, no image): a cheap first test that rejects most of a
-// neighbourhood's pairs before the periodic image and the square root.
-bool apart_across_y_or_z(const Cluster& cluster, std::size_t a, std::size_t b, double reach) {
-  const Eigen::Vector3d& p = cluster.position[a];
-  const Eigen::Vector3d& q = cluster.position[b];
-  return std::abs(q.y() - p.y()) >= reach || std::abs(q.z() - p.z()) >= reach;
-}
+using detail::apart_across_y_or_z;
+using detail::separation;
+using detail::Separation;
 
 double wall_overlap(const Cluster& cluster, std::size_t a, const RelaxationWall& wall) {
   return cluster.radius[a] - (wall.normal.dot(cluster.position[a]) - wall.offset);
