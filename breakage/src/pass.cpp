@@ -162,6 +162,33 @@ double neighbourhood_energy(const EnergyContext& context, const Cluster& cluster
   return energy;
 }
 
+// Whether every movable entry of the relaxed cluster (members and the new
+// fragments) touches only entries of the cluster, whose contacts the energy
+// test counts. An entry that moved less than its reach_left cannot touch anyone
+// else (the cluster's margin, where reach_left is computed); only those that
+// moved farther are checked against every other particle of the pass.
+bool stays_among_members(const Working& working, std::size_t parent,
+                         const std::vector<std::size_t>& members, const Cluster& cluster,
+                         const std::vector<Eigen::Vector3d>& start,
+                         const std::vector<double>& reach_left) {
+  for (std::size_t a = 0; a < cluster.position.size(); ++a) {
+    if (!cluster.movable[a] || (cluster.position[a] - start[a]).norm() < reach_left[a]) continue;
+    for (std::size_t o = 0; o < working.position.size(); ++o) {
+      if (o == parent || !working.alive[o] ||
+          std::find(members.begin(), members.end(), o) != members.end())
+        continue;
+      const double contact = cluster.radius[a] + working.radius[o];
+      const Eigen::Vector3d& other = working.position[o];
+      const double dy = other.y() - cluster.position[a].y(),
+                   dz = other.z() - cluster.position[a].z();
+      if (std::abs(dy) >= contact || std::abs(dz) >= contact) continue;
+      const double dx = minimum_image(other.x() - cluster.position[a].x(), cluster.period_x);
+      if (dx * dx + dy * dy + dz * dz < contact * contact) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 void assign_strengths(Simulation& simulation, const WeibullLaw& law, std::mt19937_64& random) {
@@ -251,6 +278,8 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
                                     .pair(particles.material[c], particles.material[c])
                                     .effective_youngs_modulus;
     std::vector<std::size_t> members;
+    // Per entry: how far it may move and still touch only the cluster's entries, m.
+    std::vector<double> reach_left;
     std::vector<std::size_t> original;  // particle index, or n + k for the k-th pending fragment
     std::vector<int> material;
     for (std::size_t q = 0; q < working.position.size(); ++q) {
@@ -264,6 +293,11 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
       const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
       if (distance >= farthest) continue;
       members.push_back(q);
+      // A particle outside the cluster lies at least fragment_reach·R + its radius
+      // + 4 largest radii from the centre; q, moved by s, touches it only if
+      // s > fragment_reach·R + 4 largest radii − distance − r_q.
+      reach_left.push_back(fragment_reach * radius + 4.0 * largest_radius - distance -
+                           working.radius[q]);
       original.push_back(q);
       material.push_back(q < n ? particles.material[q] : settings.fragment_material);
       cluster.position.push_back(working.position[q]);
@@ -285,6 +319,8 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     const double energy_before =
         neighbourhood_energy(energy, with_parent, original_parent, material_parent);
     for (const Fragment& piece : pieces) {
+      reach_left.push_back(fragment_reach * radius + 4.0 * largest_radius -
+                           (piece.position - centre).norm() - piece.radius);
       original.push_back(n + fragments.size() + original.size());  // no kernel pair: no spring
       material.push_back(settings.fragment_material);
       cluster.position.push_back(piece.position);
@@ -296,13 +332,15 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     // less Hertz energy than the parent's did; the test below then decides on
     // the full count (Hertz and tangential springs, all contacts).
     const double target = relaxation_target_fraction * hertz_energy(with_parent);
+    const std::vector<Eigen::Vector3d> start = cluster.position;
     const RelaxationResult relaxed =
         relax_overlaps(cluster, before, settings.relaxation, random, target);
     // The break is taken when the relaxed neighbourhood holds no more elastic
     // energy (as the kernel counts it) than it did with the parent, and given
     // up otherwise: the pass never injects energy.
     const double energy_after = neighbourhood_energy(energy, cluster, original, material);
-    const bool accepted = energy_after <= energy_before;
+    const bool accepted = energy_after <= energy_before &&
+                          stays_among_members(working, c, members, cluster, start, reach_left);
     if (!accepted) {
       ++result.given_up;  // the grain stays whole; nothing else was changed
       refused[c] = buffers.stress.octahedral_shear[c];

@@ -266,6 +266,13 @@ std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t i
   for (const double r : cluster.radius)
     smallest = std::min(smallest, r);
   const double skin = 0.5 * smallest;
+  // No entry moves farther than this in one step (m), as FIRE codes bound a
+  // step (LAMMPS's dmax, ASE's maxstep). An entry that barely touched anything
+  // at the start has a tiny mass; pressed later by a hard contact it was thrown
+  // hundreds of µm in a few steps (seen at q_crit = 25 MPa: through the packing
+  // and out of the neighbourhood the pass counts), while a tenth of a radius per
+  // step lets the contacts it runs into push back before it passes through them.
+  const double step_bound = 0.1 * smallest;
   std::vector<ListedPair> pairs;
   list_pairs(cluster, skin, pairs);
   std::vector<Eigen::Vector3d> listed = cluster.position, best = cluster.position, force(n),
@@ -319,6 +326,8 @@ std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t i
       const Eigen::Vector3d acceleration = force[a] / mass[a];
       velocity[a] += step * acceleration;
       velocity[a] = (1.0 - mixing) * velocity[a] + turn * acceleration;
+      const double length = step * velocity[a].norm();
+      if (length > step_bound) velocity[a] *= step_bound / length;
       cluster.position[a] += step * velocity[a];
       largest_move = std::max(largest_move, (force[a] / mass[a]).norm());
     }

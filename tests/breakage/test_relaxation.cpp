@@ -80,5 +80,39 @@ TEST(MinimiseEnergy, StopsOnceTheTargetEnergyIsReached) {
   EXPECT_EQ(settled.position[2].x(), middle());
 }
 
+// A grain that barely touches anything has a tiny stiffness sum, so the
+// descent gives it a tiny mass; when a heavily pressed neighbour is then pushed
+// onto it, the force on it is that of a hard contact. Unbounded, one step threw
+// it hundreds of µm, through the grains around it and out of the neighbourhood
+// the pass counts (seen in a 1000-grain layer at q_crit = 25 MPa: a fragment
+// moved 337 µm onto a grain outside the cluster and the pass injected 20 times
+// the layer's elastic energy). Here B touches a fixed sphere D by 1e-15 m (its
+// mass ~10 in the descent's units, against ~1e6 for C), C is pressed 10 µm into
+// the fixed A and pushed onto B, and a fixed G stands 15 µm behind B (room for
+// all: C must move 10 µm): B must be stopped by G, not thrown through it.
+TEST(MinimiseEnergy, ALightlyTouchingGrainIsPushedNotThrownThroughItsNeighbours) {
+  Cluster cluster;
+  cluster.effective_modulus = modulus;
+  const double c_x = fixed_radius + free_radius - 10e-6;
+  const double b_x = c_x + 2.0 * free_radius + 1e-6;
+  const double g_x = b_x + free_radius + fixed_radius + 15e-6;
+  const Eigen::Vector3d b_start{b_x, 0.0, 0.0};
+  cluster.position = {{0.0, 0.0, 0.0},
+                      {c_x, 0.0, 0.0},
+                      b_start,
+                      {b_x, fixed_radius + free_radius - 1e-15, 0.0},
+                      {g_x, 0.0, 0.0}};
+  cluster.radius = {fixed_radius, free_radius, free_radius, fixed_radius, fixed_radius};
+  cluster.movable = {0, 1, 1, 0, 0};
+  cluster.fragment = {0, 1, 0, 0, 0};
+  ASSERT_GT(hertz_energy(cluster), 0.0);
+  minimise_energy(cluster, 1e-12, 1000);
+  const Eigen::Vector3d& b = cluster.position[2];
+  EXPECT_LT(b.x(), g_x - fixed_radius) << "B passed through G: x = " << b.x() * 1e6 << " um";
+  EXPECT_LT((b - b_start).norm(), free_radius) << "B moved " << (b - b_start).norm() * 1e6 << " um";
+  // And the descent still did its job: C is off A and the energy is nearly gone.
+  EXPECT_LT(hertz_energy(cluster), 1e-3 * hertz(fixed_radius, free_radius, 10e-6));
+}
+
 }  // namespace
 }  // namespace gouge::breakage

@@ -1,16 +1,29 @@
 // Breakage on a sheared layer against the same run with unbreakable grains
-// (q_crit = inf): about 1000 grains at 10 MPa, breakage on from 1 ms after the
-// shear began, 4 ms of shear in all.
-//   - The number of broken grains falls as q_crit rises (25 → 60 MPa → inf: none).
+// (q_crit = inf), paper §3.1 (Fig. 2): 1000 grains in a 4 mm period at 10 MPa,
+// breakage on from 0.75 ms after the shear began, 7.5 ms of shear in all.
+//   - Friction rises: over the last 3 ms, when the unbreakable layer has left
+//     its peak, the layer with q_crit = 25 MPa holds a higher friction
+//     coefficient, by more than three standard errors of the difference (the
+//     fragments, with friction 0.9, fill the force chains).
 //   - The layer compacts: fragments fill the pores (paper Fig. 2b, 8b).
+//   - The number of broken grains falls as q_crit rises (25 → 60 MPa → inf: none).
 //   - Energy still balances, the breakage passes' share included.
-// The paper's rise of friction with breakage is a long-term effect (it grows
-// over 0.6 s as the fragments, with friction 0.9, accumulate); in these 3 ms
-// after the onset the first wave of breaks releases the load and friction
-// falls, so it is reported here, not asserted. jobs/sweep-friction-rise.toml
-// measures it on the same kind of layer over 30 ms (too long for CI): over
-// 18–30 ms of shear, friction 0.389 ± 0.007 at 25 MPa against 0.349 ± 0.006
-// for unbreakable grains.
+//
+// Sized for CI (about 5 core-minutes for the three layers):
+//   - The shear is 4× the paper's 12 mm/s, so the same strain takes a quarter of the
+//     steps. The inertial number I = γ̇ d √(ρ/σ_n) stays ≈ 1.5e-4 (the paper's is
+//     ≈ 4e-5), well inside the quasi-static regime (I < 1e-3), where friction does
+//     not depend on the rate.
+//   - breakage.min_diameter = 100 µm: only a first generation of fragments
+//     (57–94 µm) appears, so the time step falls once, to 0.63× (the default limit of
+//     70 µm lets fragments break again and halves the step; the run then takes twice as long).
+// Measured on 2026-12-16 with these settings: over 4.5–7.5 ms of shear, friction
+// 0.402 ± 0.006 (204 broken) against 0.359 ± 0.005, thickness 0.642 against
+// 0.664 mm; 60 MPa: 41 broken, friction 0.354 ± 0.004; energy residuals 9e-4, 3e-4,
+// 1.5e-4. This test found the relaxation's throw (relaxation.cpp, minimise_energy's
+// step bound): before it, one pass at 2.9 ms injected 20 times the layer's
+// elastic energy and the 25 MPa run's residual was 11%.
+// jobs/sweep-friction-rise.toml measures the rise at the paper's rate over 30 ms.
 
 #include <gtest/gtest.h>
 
@@ -26,21 +39,29 @@
 namespace gouge::test {
 namespace {
 
+constexpr double shear_duration = 7.5e-3;  // s
+constexpr double window_start = 4.5e-3;    // s of shear: the means are over the last 3 ms
+constexpr int blocks = 8;                  // for the standard error of a mean
+
 struct Outcome {
-  double broken = 0.0, friction = 0.0, thickness = 0.0, balance = 0.0;
+  double broken = 0.0;
+  double friction = 0.0, friction_error = 0.0;  // mean over the window and its standard error
+  double thickness = 0.0;                       // m, mean over the window
+  double balance = 0.0;                         // energy residual over the plates' work
 };
 
-// Means over the last half of the shear; balance: the energy residual over the plates' work.
 Outcome shear_layer(double critical_strength, const std::string& name) {
   const std::filesystem::path directory = fresh_directory("gouge-breakage-" + name) / "run";
   config::Config config = config::default_config();
   config.sample.grains = 1000;
   config.sample.length = 4e-3;
-  config.run.duration = 0.004;
+  config.loading.shear_velocity = 48e-3;
+  config.run.duration = shear_duration;
   config.run.snapshot_every = 0;
   config.run.checkpoint_every = 0;
   config.breakage.enabled = true;
-  config.breakage.start_time = 0.001;
+  config.breakage.start_time = 0.75e-3;
+  config.breakage.min_diameter = 100e-6;
   config.breakage.critical_strength = critical_strength;
   config.run.output_directory = directory.string();
   config::validate(config);
@@ -57,16 +78,36 @@ Outcome shear_layer(double critical_strength, const std::string& name) {
   std::map<std::string, std::vector<double>> s;
   for (const std::string& column : file.series_columns())
     s[column] = file.read_series(column);
-  std::size_t first = 0;
-  while (first < s["phase"].size() && s["phase"][first] < 2.0)
+  const std::size_t end = s["phase"].size();
+  std::size_t first = 0;  // the first row of the shear
+  while (first < end && s["phase"][first] < 2.0)
     ++first;
-  const std::size_t end = s["phase"].size(), half = first + (end - first) / 2;
+  std::size_t window = first;
+  while (window < end && s["time"][window] - s["time"][first] < window_start)
+    ++window;
+  EXPECT_GT(end - window, static_cast<std::size_t>(20 * blocks)) << name << ": too few rows";
+
   Outcome outcome;
   outcome.broken = s["broken"].back();
-  for (std::size_t k = half; k < end; ++k) {
-    outcome.friction += s["friction"][k] / static_cast<double>(end - half);
-    outcome.thickness += s["thickness"][k] / static_cast<double>(end - half);
+  // Block means: friction rows a few µs apart are correlated, so the standard
+  // error comes from the scatter of the means of 8 consecutive blocks.
+  const std::size_t rows = end - window;
+  double block_sum = 0.0, block_square_sum = 0.0;
+  for (int b = 0; b < blocks; ++b) {
+    const std::size_t begin = window + rows * b / blocks, stop = window + rows * (b + 1) / blocks;
+    double mean = 0.0;
+    for (std::size_t k = begin; k < stop; ++k)
+      mean += s["friction"][k] / static_cast<double>(stop - begin);
+    block_sum += mean;
+    block_square_sum += mean * mean;
   }
+  outcome.friction = block_sum / blocks;
+  const double variance =
+      (block_square_sum - blocks * outcome.friction * outcome.friction) / (blocks - 1);
+  outcome.friction_error = std::sqrt(std::max(variance, 0.0) / blocks);
+  for (std::size_t k = window; k < end; ++k)
+    outcome.thickness += s["thickness"][k] / static_cast<double>(rows);
+
   const auto change = [&](const char* column) { return s[column][end - 1] - s[column][first]; };
   const double work = change("plate_work");
   outcome.balance =
@@ -74,19 +115,24 @@ Outcome shear_layer(double critical_strength, const std::string& name) {
        change("normal_damping_dissipation") - change("tangential_damping_dissipation") -
        change("friction_dissipation") - change("breakage_dissipation")) /
       work;
-  std::printf("q_crit %s: %.0f broken, friction %.3f, thickness %.4f mm, energy residual %.2e\n",
-              name.c_str(), outcome.broken, outcome.friction, outcome.thickness * 1e3,
-              outcome.balance);
+  std::printf(
+      "q_crit %s: %.0f broken, friction %.3f ± %.3f, thickness %.4f mm, energy residual %.2e\n",
+      name.c_str(), outcome.broken, outcome.friction, outcome.friction_error,
+      outcome.thickness * 1e3, outcome.balance);
   return outcome;
 }
 
-TEST(BreakagePhysics, WeakerGrainsBreakMoreAndTheLayerCompacts) {
+TEST(BreakagePhysics, BreakageRaisesFrictionCompactsTheLayerAndWeakerGrainsBreakMore) {
   const Outcome weak = shear_layer(25e6, "25MPa");
   const Outcome strong = shear_layer(60e6, "60MPa");
   const Outcome unbreakable = shear_layer(INFINITY, "inf");
   EXPECT_GT(weak.broken, strong.broken);
   EXPECT_GT(strong.broken, 0.0);
   EXPECT_EQ(unbreakable.broken, 0.0);
+  const double difference_error = std::hypot(weak.friction_error, unbreakable.friction_error);
+  EXPECT_GT(weak.friction - unbreakable.friction, 3.0 * difference_error)
+      << "no rise of friction with breakage: " << weak.friction << " ± " << weak.friction_error
+      << " against " << unbreakable.friction << " ± " << unbreakable.friction_error;
   EXPECT_LT(weak.thickness, unbreakable.thickness - 5e-6) << "no compaction from breakage";
   for (const Outcome& outcome : {weak, strong, unbreakable})
     EXPECT_LT(std::abs(outcome.balance), 0.01);
