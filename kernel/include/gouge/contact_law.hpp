@@ -70,10 +70,16 @@ ContactEnergy<Real> contact_elastic_energy(const ContactCoefficients<Real>& k, R
 // Evaluates the law and advances the spring by history_time_step (the time
 // step, or 0 for a force evaluation that must not advance history).
 // Lanes where `touching` is false return zero force and a zeroed spring.
+// Always inlined: GCC kept it a call from the pair pass, with the batches
+// passed through memory (measured, gouge-bench in one run: contact_kernel/avx512
+// 9.54 → 8.38 ns per pair, shear8k_step force phase 37.2 → 30.6 ns per
+// grain-step at one thread; same bits).
 template <class Real, class Mask>
-ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in, const ContactCoefficients<Real>& k,
-                                  TangentialSpring<Real>& spring, Real history_time_step,
-                                  Mask touching) {
+[[gnu::always_inline]] inline ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in,
+                                                                const ContactCoefficients<Real>& k,
+                                                                TangentialSpring<Real>& spring,
+                                                                Real history_time_step,
+                                                                Mask touching) {
   using lane::abs;
   using lane::any;
   using lane::max;
