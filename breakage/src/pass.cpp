@@ -174,16 +174,16 @@ bool stays_among_members(const Working& working, std::size_t parent,
   for (std::size_t a = 0; a < cluster.position.size(); ++a) {
     if (!cluster.movable[a] || (cluster.position[a] - start[a]).norm() < reach_left[a]) continue;
     for (std::size_t o = 0; o < working.position.size(); ++o) {
-      if (o == parent || !working.alive[o] ||
-          std::find(members.begin(), members.end(), o) != members.end())
-        continue;
+      if (o == parent || !working.alive[o]) continue;
       const double contact = cluster.radius[a] + working.radius[o];
       const Eigen::Vector3d& other = working.position[o];
       const double dy = other.y() - cluster.position[a].y(),
                    dz = other.z() - cluster.position[a].z();
       if (std::abs(dy) >= contact || std::abs(dz) >= contact) continue;
       const double dx = minimum_image(other.x() - cluster.position[a].x(), cluster.period_x);
-      if (dx * dx + dy * dy + dz * dz < contact * contact) return false;
+      if (dx * dx + dy * dy + dz * dz >= contact * contact) continue;
+      // Touching: fine if o is a member (members are listed in ascending order).
+      if (!std::binary_search(members.begin(), members.end(), o)) return false;
     }
   }
   return true;

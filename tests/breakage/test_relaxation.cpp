@@ -108,7 +108,9 @@ TEST(MinimiseEnergy, ALightlyTouchingGrainIsPushedNotThrownThroughItsNeighbours)
   ASSERT_GT(hertz_energy(cluster), 0.0);
   minimise_energy(cluster, 1e-12, 1000);
   const Eigen::Vector3d& b = cluster.position[2];
-  EXPECT_LT(b.x(), g_x - fixed_radius) << "B passed through G: x = " << b.x() * 1e6 << " um";
+  // In front of G, pressing it by at most 1 µm.
+  EXPECT_LT(b.x(), g_x - fixed_radius - free_radius + 1e-6)
+      << "B passed through or into G: x = " << b.x() * 1e6 << " um";
   EXPECT_LT((b - b_start).norm(), free_radius) << "B moved " << (b - b_start).norm() * 1e6 << " um";
   // And the descent still did its job: C is off A and the energy is nearly gone.
   EXPECT_LT(hertz_energy(cluster), 1e-3 * hertz(fixed_radius, free_radius, 10e-6));

@@ -15,14 +15,16 @@
 //     ≈ 4e-5), well inside the quasi-static regime (I < 1e-3), where friction does
 //     not depend on the rate.
 //   - breakage.min_diameter = 100 µm: only a first generation of fragments
-//     (57–94 µm) appears, so the time step falls once, to 0.63× (the default limit of
-//     70 µm lets fragments break again and halves the step; the run then takes twice as long).
+//     (63–94.5 µm) appears, so the time step falls to no less than 0.70× (measured:
+//     1e-8 → 7.07e-9 s); the default limit of 70 µm lets fragments break again and
+//     halves the step, and the run takes twice as long.
 // Measured on 2026-12-16 with these settings: over 4.5–7.5 ms of shear, friction
-// 0.402 ± 0.006 (204 broken) against 0.359 ± 0.005, thickness 0.642 against
-// 0.664 mm; 60 MPa: 41 broken, friction 0.354 ± 0.004; energy residuals 9e-4, 3e-4,
-// 1.5e-4. This test found the relaxation's throw (relaxation.cpp, minimise_energy's
-// step bound): before it, one pass at 2.9 ms injected 20 times the layer's
-// elastic energy and the 25 MPa run's residual was 11%.
+// 0.402 ± 0.008 (204 broken) against 0.359 ± 0.006 (4 blocks), thickness 0.642
+// against 0.664 mm; 60 MPa: 41 broken; energy residuals 9e-4, 3e-4, 1.5e-4. One
+// run per q_crit: the error is that of the shear within the run, not of another
+// packing; the rise (0.043) is 1.4 times the margin asserted (0.030). This test found the
+// relaxation's throw (relaxation.cpp, minimise_energy's step bound): before it, one pass at 2.9 ms
+// injected 20 times the layer's elastic energy and the 25 MPa run's residual was 11%.
 // jobs/sweep-friction-rise.toml measures the rise at the paper's rate over 30 ms.
 
 #include <gtest/gtest.h>
@@ -41,7 +43,10 @@ namespace {
 
 constexpr double shear_duration = 7.5e-3;  // s
 constexpr double window_start = 4.5e-3;    // s of shear: the means are over the last 3 ms
-constexpr int blocks = 8;                  // for the standard error of a mean
+// For the standard error of a mean: blocks of 0.75 ms, 36 µm of slip, a third
+// of a grain diameter. Shorter blocks are correlated: on the 25 MPa layer the
+// error estimate grows from 0.0046 (24 blocks) over 0.0062 (8) to 0.0075 (4).
+constexpr int blocks = 4;
 
 struct Outcome {
   double broken = 0.0;
@@ -90,7 +95,7 @@ Outcome shear_layer(double critical_strength, const std::string& name) {
   Outcome outcome;
   outcome.broken = s["broken"].back();
   // Block means: friction rows a few µs apart are correlated, so the standard
-  // error comes from the scatter of the means of 8 consecutive blocks.
+  // error comes from the scatter of the means of consecutive blocks.
   const std::size_t rows = end - window;
   double block_sum = 0.0, block_square_sum = 0.0;
   for (int b = 0; b < blocks; ++b) {

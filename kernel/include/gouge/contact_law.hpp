@@ -8,6 +8,13 @@
 
 #include "gouge/lane_math.hpp"
 
+// Forces inlining where the compiler has a way to say so (GCC, Clang); elsewhere plain inline.
+#if defined(__GNUC__)
+#define GOUGE_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define GOUGE_ALWAYS_INLINE inline
+#endif
+
 namespace gouge {
 
 // Geometry and kinematics of one contact between body i and body j.
@@ -75,11 +82,10 @@ ContactEnergy<Real> contact_elastic_energy(const ContactCoefficients<Real>& k, R
 // 9.54 → 8.38 ns per pair, shear8k_step force phase 37.2 → 30.6 ns per
 // grain-step at one thread; same bits).
 template <class Real, class Mask>
-[[gnu::always_inline]] inline ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in,
-                                                                const ContactCoefficients<Real>& k,
-                                                                TangentialSpring<Real>& spring,
-                                                                Real history_time_step,
-                                                                Mask touching) {
+GOUGE_ALWAYS_INLINE ContactOutput<Real> hertz_mindlin(const ContactInput<Real>& in,
+                                                      const ContactCoefficients<Real>& k,
+                                                      TangentialSpring<Real>& spring,
+                                                      Real history_time_step, Mask touching) {
   using lane::abs;
   using lane::any;
   using lane::max;
