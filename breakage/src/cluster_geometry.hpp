@@ -1,6 +1,6 @@
 #pragma once
-// Separations between the entries of a breakage cluster (relaxation.hpp),
-// shared by the relaxation and the pass's energy test.
+// Separations between the entries of a breakage cluster (relaxation.hpp) and
+// other positions, shared by the relaxation and the pass.
 
 #include <cmath>
 
@@ -18,21 +18,26 @@ struct Separation {
   double squared() const { return x * x + y * y + z * z; }
 };
 
-// x_b − x_a, the minimum image along a periodic x.
-inline Separation separation(const Cluster& cluster, std::size_t a, std::size_t b) {
-  const Eigen::Vector3d& p = cluster.position[a];
-  const Eigen::Vector3d& q = cluster.position[b];
-  return {minimum_image(q.x() - p.x(), cluster.period_x), q.y() - p.y(), q.z() - p.z()};
+// q − p, the minimum image along a periodic x (period 0: none).
+inline Separation separation(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double period_x) {
+  return {minimum_image(q.x() - p.x(), period_x), q.y() - p.y(), q.z() - p.z()};
 }
 
-// Whether a and b are farther apart than `reach` along y or z alone (the
+// x_b − x_a of two cluster entries.
+inline Separation separation(const Cluster& cluster, std::size_t a, std::size_t b) {
+  return separation(cluster.position[a], cluster.position[b], cluster.period_x);
+}
+
+// Whether p and q are farther apart than `reach` along y or z alone (the
 // open axes, no image): a cheap first test that rejects most of a
 // neighbourhood's pairs before the periodic image and the square root.
+inline bool apart_across_y_or_z(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double reach) {
+  return std::abs(q.y() - p.y()) >= reach || std::abs(q.z() - p.z()) >= reach;
+}
+
 inline bool apart_across_y_or_z(const Cluster& cluster, std::size_t a, std::size_t b,
                                 double reach) {
-  const Eigen::Vector3d& p = cluster.position[a];
-  const Eigen::Vector3d& q = cluster.position[b];
-  return std::abs(q.y() - p.y()) >= reach || std::abs(q.z() - p.z()) >= reach;
+  return apart_across_y_or_z(cluster.position[a], cluster.position[b], reach);
 }
 
 }  // namespace gouge::breakage::detail

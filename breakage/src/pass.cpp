@@ -177,11 +177,10 @@ bool stays_among_members(const Working& working, std::size_t parent,
       if (o == parent || !working.alive[o]) continue;
       const double contact = cluster.radius[a] + working.radius[o];
       const Eigen::Vector3d& other = working.position[o];
-      const double dy = other.y() - cluster.position[a].y(),
-                   dz = other.z() - cluster.position[a].z();
-      if (std::abs(dy) >= contact || std::abs(dz) >= contact) continue;
-      const double dx = minimum_image(other.x() - cluster.position[a].x(), cluster.period_x);
-      if (dx * dx + dy * dy + dz * dz >= contact * contact) continue;
+      if (detail::apart_across_y_or_z(cluster.position[a], other, contact)) continue;
+      if (detail::separation(cluster.position[a], other, cluster.period_x).squared() >=
+          contact * contact)
+        continue;
       // Touching: fine if o is a member (members are listed in ascending order).
       if (!std::binary_search(members.begin(), members.end(), o)) return false;
     }
@@ -282,22 +281,20 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     std::vector<double> reach_left;
     std::vector<std::size_t> original;  // particle index, or n + k for the k-th pending fragment
     std::vector<int> material;
+    // A member lies within outer + its radius of the centre, so a particle
+    // outside the cluster at least that far; an entry at `distance`, moved by s,
+    // touches such a particle only if s > outer − distance − its radius.
+    const double outer = fragment_reach * radius + 4.0 * largest_radius;
     for (std::size_t q = 0; q < working.position.size(); ++q) {
       if (q == c || !working.alive[q]) continue;
       const Eigen::Vector3d& position = working.position[q];
       const double reach = fragment_reach * radius + working.radius[q];
-      const double farthest = reach + 4.0 * largest_radius;
-      const double dy = position.y() - centre.y(), dz = position.z() - centre.z();
-      if (std::abs(dy) >= farthest || std::abs(dz) >= farthest) continue;  // y, z: no image
-      const double dx = minimum_image(position.x() - centre.x(), period);
-      const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double farthest = outer + working.radius[q];
+      if (detail::apart_across_y_or_z(centre, position, farthest)) continue;
+      const double distance = std::sqrt(detail::separation(centre, position, period).squared());
       if (distance >= farthest) continue;
       members.push_back(q);
-      // A particle outside the cluster lies at least fragment_reach·R + its radius
-      // + 4 largest radii from the centre; q, moved by s, touches it only if
-      // s > fragment_reach·R + 4 largest radii − distance − r_q.
-      reach_left.push_back(fragment_reach * radius + 4.0 * largest_radius - distance -
-                           working.radius[q]);
+      reach_left.push_back(outer - distance - working.radius[q]);
       original.push_back(q);
       material.push_back(q < n ? particles.material[q] : settings.fragment_material);
       cluster.position.push_back(working.position[q]);
@@ -319,8 +316,7 @@ PassResult breakage_pass(Simulation& simulation, const BreakageSettings& setting
     const double energy_before =
         neighbourhood_energy(energy, with_parent, original_parent, material_parent);
     for (const Fragment& piece : pieces) {
-      reach_left.push_back(fragment_reach * radius + 4.0 * largest_radius -
-                           (piece.position - centre).norm() - piece.radius);
+      reach_left.push_back(outer - (piece.position - centre).norm() - piece.radius);
       original.push_back(n + fragments.size() + original.size());  // no kernel pair: no spring
       material.push_back(settings.fragment_material);
       cluster.position.push_back(piece.position);

@@ -269,11 +269,11 @@ std::int64_t minimise_energy(Cluster& cluster, double resolution, std::int64_t i
   // No entry moves farther than this in one step (m): its velocity is scaled
   // down (FIRE codes bound the step too, LAMMPS's dmax and ASE's maxstep, by
   // shrinking the whole step; per entry, the rest of the cluster keeps its
-  // pace). An entry that barely touched anything
-  // at the start has a tiny mass; pressed later by a hard contact it was thrown
-  // hundreds of µm in a few steps (seen at q_crit = 25 MPa: through the packing
-  // and out of the neighbourhood the pass counts), while a tenth of a radius per
-  // step lets the contacts it runs into push back before it passes through them.
+  // pace). An entry that barely touched anything at the start has a tiny mass;
+  // pressed later by a hard contact it was thrown hundreds of µm in a few steps
+  // (seen at q_crit = 25 MPa: through the packing and out of the neighbourhood
+  // the pass counts), while a tenth of a radius per step lets the contacts it
+  // runs into push back before it passes through them.
   const double step_bound = 0.1 * smallest;
   std::vector<ListedPair> pairs;
   list_pairs(cluster, skin, pairs);
