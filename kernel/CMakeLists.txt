@@ -15,6 +15,7 @@ add_library(gouge_kernel STATIC
   src/particles.cpp
   src/simd.cpp
   src/simulation.cpp
+  src/slices.cpp
   src/state.cpp
   src/wall_contacts.cpp
 )

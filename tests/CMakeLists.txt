@@ -12,6 +12,7 @@ add_executable(gouge-unit-tests
   unit/test_periodic_history.cpp
   unit/test_simd_scalar.cpp
   unit/test_threads.cpp
+  unit/test_pair_sums.cpp
   unit/test_state.cpp
   unit/test_energy_budget.cpp
   unit/test_remove.cpp

@@ -50,8 +50,9 @@ std::int64_t time_steps(benchmark::State& state, gouge::Simulation& simulation) 
   simulation.run(warm_up_steps);
   simulation.reset_phase_times();
   std::int64_t steps = 0;
+  // As a run steps between observations: without the per-pair results.
   for (auto _ : state) {
-    simulation.step();
+    simulation.step(gouge::Simulation::PairResults::skip);
     ++steps;
   }
   return steps;

@@ -27,7 +27,7 @@ Eigen::Matrix3d ParticleStress::tensor(std::size_t particle) const {
 void particle_stress(const Simulation& simulation, std::span<const WallContact> wall_contacts,
                      ParticleStress& stress) {
   constexpr const char* caller = "breakage::particle_stress";
-  detail::require_current_pairs(simulation, caller);
+  detail::require_current_results(simulation, caller);
   detail::require_wall_particles(simulation, wall_contacts, caller);
   const ParticleStore& p = simulation.particles();
   const PairList& pairs = simulation.pairs();

@@ -1,9 +1,11 @@
-// Per-particle sums of the pair results in a fixed order, the planar walls,
-// and the second half of velocity Verlet.
+// Each particle's force and torque: its pair sum (written by the pair pass)
+// plus its cross slots in a fixed order, then the planar walls; and the second
+// half of velocity Verlet.
 
 #include <chrono>
 
 #include <array>
+#include <utility>
 
 #include "gouge/simulation.hpp"
 #include "half_kick.hpp"
@@ -101,9 +103,6 @@ void Simulation::gather_and_finish(bool finish_step) {
   const double history_time_step = finish_step ? settings_.time_step : 0.0;
   const double half_step = 0.5 * settings_.time_step;
   ParticleStore& p = particles_;
-  const std::uint32_t* gather_begin = pairs_.gather_begin.data();
-  const std::uint32_t* gather_entries = pairs_.gather_entries.data();
-  const PairResult* results = pairs_.results.data();
 
   const WallEnergy wall_energy{p.field(wall_energy_fields_[0]).data(),
                                p.field(wall_energy_fields_[1]).data(),
@@ -127,25 +126,23 @@ void Simulation::gather_and_finish(bool finish_step) {
                         wall_frictional_[w]};
   }
 
-  // Sum of particle q's pair results (force and torque) in its fixed entry order.
-  // As i: +force, torque r_i' (n × F_t); as j: −force, torque r_j' (n × F_t),
-  // the same sense (DESIGN §2). x + (−1)·F is x − F exactly.
+  // Particle q's pair forces and torques: its own sum, then its cross slots
+  // (pairs of other blocks), in a fixed order (PairList::first_sum).
+  const ParticleSum* sums = pairs_.sums.data();
+  const std::uint32_t* cross_begin = pairs_.cross_begin.data();
+  const std::uint32_t* cross_sums = pairs_.cross_sums.data();
   const auto sum_pairs = [&](std::size_t q, double force[3], double torque[3]) {
-    const double radius = p.radius[q];
-    // Scalar accumulators (registers); the walls take arrays.
-    double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    for (std::uint32_t m = gather_begin[q]; m < gather_begin[q + 1]; ++m) {
-      const std::uint32_t entry = gather_entries[m];
-      const PairResult& r = results[entry >> 1];
-      // Arithmetic, not a branch: the role is unpredictable.
-      const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
-      const double lever = radius - r.half_overlap;
-      fx += sign * r.force_x;
-      fy += sign * r.force_y;
-      fz += sign * r.force_z;
-      tx += lever * r.torque_x;
-      ty += lever * r.torque_y;
-      tz += lever * r.torque_z;
+    const ParticleSum& own = sums[q];
+    double fx = own.force_x, fy = own.force_y, fz = own.force_z;
+    double tx = own.torque_x, ty = own.torque_y, tz = own.torque_z;
+    for (std::uint32_t m = cross_begin[q]; m < cross_begin[q + 1]; ++m) {
+      const ParticleSum& cross = sums[cross_sums[m]];
+      fx += cross.force_x;
+      fy += cross.force_y;
+      fz += cross.force_z;
+      tx += cross.torque_x;
+      ty += cross.torque_y;
+      tz += cross.torque_z;
     }
     force[0] = fx, force[1] = fy, force[2] = fz;
     torque[0] = tx, torque[1] = ty, torque[2] = tz;
@@ -159,49 +156,56 @@ void Simulation::gather_and_finish(bool finish_step) {
     p.torque_z[q] = torque[2];
   };
 
-  // A free grain: its pairs, its walls, and in a step the second half kick.
-  const auto gather_free = [&](std::size_t q) {
-    // The walls' overlaps first, so that the coefficients of a wall contact
-    // (an array touched only at the walls, so rarely in cache) are fetched
-    // while the pairs are summed.
-    const double radius = p.radius[q];
-    std::array<double, max_walls> overlaps;
-    for (std::size_t w = 0; w < wall_count; ++w) {
-      const WallView& wall = walls[w];
-      overlaps[w] = radius - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
-                              wall.normal_z * p.position_z[q] - wall.offset);
-      if (overlaps[w] > 0.0) __builtin_prefetch(&wall.coefficients[q]);
-    }
-    double force[3], torque[3];
-    sum_pairs(q, force, torque);
-    for (std::size_t w = 0; w < wall_count; ++w) {
-      const WallView& wall = walls[w];
-      const double overlap = overlaps[w];
-      const bool just_left =
-          wall_energy.tracked && (wall.last_force_x[q] != 0.0 || wall.last_force_y[q] != 0.0 ||
-                                  wall.last_force_z[q] != 0.0);
-      if (overlap > 0.0 || just_left) {
-        wall_contact(wall, p, q, overlap, history_time_step, finish_step, wall_energy, force,
-                     torque);
-      } else if (finish_step && wall.frictional) {
-        // Apart: the wall's spring is forgotten.
-        wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
-      }
-    }
-    if (finish_step)
-      detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
-    store(q, force, torque);
-  };
-
+  // Per slice, in three sweeps: the pair sums of every particle; each wall's
+  // contacts (the grains it touches are listed first without a branch, so the
+  // sweep over all grains has no unpredictable jump, then only they are
+  // visited); the second half kick. Each grain's force is its pairs, then
+  // wall 0, wall 1, …, whatever the slicing.
   for_each_slice([&](std::size_t index) {
     const Slice& slice = slices_[index];
-    for (std::size_t q = slice.free_begin; q < slice.free_end; ++q)
-      gather_free(q);
-    // Rigid members: only their pair forces, which their groups sum.
-    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q) {
-      double force[3], torque[3];
-      sum_pairs(q, force, torque);
-      store(q, force, torque);
+    // Rigid members take only their pair forces, which their groups sum.
+    for (const auto& [begin, end] : {std::pair{slice.free_begin, slice.free_end},
+                                     std::pair{slice.member_begin, slice.member_end}}) {
+      for (std::size_t q = begin; q < end; ++q) {
+        double force[3], torque[3];
+        sum_pairs(q, force, torque);
+        store(q, force, torque);
+      }
+    }
+    std::uint32_t* listed = slice_wall_lists_[index].data();
+    for (std::size_t w = 0; w < wall_count; ++w) {
+      const WallView& wall = walls[w];
+      const auto overlap_of = [&](std::size_t q) {
+        return p.radius[q] - (wall.normal_x * p.position_x[q] + wall.normal_y * p.position_y[q] +
+                              wall.normal_z * p.position_z[q] - wall.offset);
+      };
+      std::size_t count = 0;
+      for (std::size_t q = slice.free_begin; q < slice.free_end; ++q) {
+        const bool just_left =
+            wall_energy.tracked && (wall.last_force_x[q] != 0.0 || wall.last_force_y[q] != 0.0 ||
+                                    wall.last_force_z[q] != 0.0);
+        const bool contact = overlap_of(q) > 0.0 || just_left;
+        listed[count] = static_cast<std::uint32_t>(q);
+        count += contact ? 1 : 0;
+        if (finish_step && wall.frictional && !contact) {
+          // Apart: the wall's spring is forgotten.
+          wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
+        }
+      }
+      for (std::size_t c = 0; c < count; ++c) {
+        const std::size_t q = listed[c];
+        double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
+        double torque[3] = {p.torque_x[q], p.torque_y[q], p.torque_z[q]};
+        wall_contact(wall, p, q, overlap_of(q), history_time_step, finish_step, wall_energy, force,
+                     torque);
+        store(q, force, torque);
+      }
+    }
+    if (!finish_step) return;
+    for (std::size_t q = slice.free_begin; q < slice.free_end; ++q) {
+      const double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
+      const double torque[3] = {p.torque_x[q], p.torque_y[q], p.torque_z[q]};
+      detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
     }
   });
   times_.gather += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

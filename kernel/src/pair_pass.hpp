@@ -1,7 +1,8 @@
 #pragma once
 // The force pass over the half list: for every pair, the distance test and,
-// where the pair touches, the Hertz–Mindlin law; results are written per pair
-// (no scatter), and the gather pass sums them per particle.
+// where the pair touches, the Hertz–Mindlin law; each pair adds +F to i's sum
+// and −F to j's (PairList::first_sum, second_sum), and, when asked, writes its
+// result (PairList::results) for the observers that read single contacts.
 // One implementation per instruction set, each in its own translation unit
 // compiled for that instruction set; see pair_pass_impl.hpp.
 
@@ -20,6 +21,8 @@ struct PairPassArguments {
   bool store_history;            // false: springs are read, not written
   bool track_energy;             // with store_history: accumulate each pair's dissipation
   double time_step;              // s, to turn dissipated power into energy
+  bool store_results;            // write PairList::results (Simulation::PairResults::keep)
+  ParticleSum* sums;             // PairList::sums, zeroed for the pairs' block
 };
 
 // Processes pairs [begin, end); both are multiples of pair_padding.

@@ -23,6 +23,35 @@ struct PartnerLanes {
   Real spin_x, spin_y, spin_z;
 };
 
+// What one pair adds to its particles: +F and r_i' (n × F_t) to i, −F and
+// r_j' (n × F_t) to j (DESIGN §2), N and N·m.
+template <class Real>
+struct Contribution {
+  Real force_x, force_y, force_z;
+  Real torque_i_x, torque_i_y, torque_i_z;
+  Real torque_j_x, torque_j_y, torque_j_z;
+};
+
+// One pair's contribution, added to i's sum and then j's; x − F is x + (−F)
+// exactly, so every path (scalar, lanes through the stack, AVX-512 rows) gives
+// the same bits as long as it adds pair by pair in pair order.
+[[gnu::always_inline]] inline void add_pair(ParticleSum& i, ParticleSum& j, double fx, double fy,
+                                            double fz, double tix, double tiy, double tiz,
+                                            double tjx, double tjy, double tjz) {
+  i.force_x += fx;
+  i.force_y += fy;
+  i.force_z += fz;
+  i.torque_x += tix;
+  i.torque_y += tiy;
+  i.torque_z += tiz;
+  j.force_x -= fx;
+  j.force_y -= fy;
+  j.force_z -= fz;
+  j.torque_x += tjx;
+  j.torque_y += tjy;
+  j.torque_z += tjz;
+}
+
 template <class Real>
 struct Lanes;
 
@@ -40,6 +69,11 @@ struct Lanes<double> {
   static void store_results(PairResult* out, double fx, double fy, double fz, double tx, double ty,
                             double tz, double half_overlap) {
     *out = PairResult{fx, fy, fz, tx, ty, tz, half_overlap, 0.0};
+  }
+  static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
+                          const std::uint32_t* second_sum, const Contribution<double>& c) {
+    add_pair(sums[*first_sum], sums[*second_sum], c.force_x, c.force_y, c.force_z, c.torque_i_x,
+             c.torque_i_y, c.torque_i_z, c.torque_j_x, c.torque_j_y, c.torque_j_z);
   }
 };
 
@@ -114,6 +148,84 @@ template <class Real>
 }
 #endif
 
+// Any instruction set: the lanes through the stack, then pair by pair.
+template <class Real, class Arch>
+[[gnu::always_inline]] inline void add_lanes_to_sums(ParticleSum* sums,
+                                                     const std::uint32_t* first_sum,
+                                                     const std::uint32_t* second_sum,
+                                                     const Contribution<Real>& c, Arch) {
+  constexpr std::size_t width = Real::size;
+  alignas(simd_alignment) double lanes[9][width];
+  const Real* columns[9] = {&c.force_x,    &c.force_y,    &c.force_z,
+                            &c.torque_i_x, &c.torque_i_y, &c.torque_i_z,
+                            &c.torque_j_x, &c.torque_j_y, &c.torque_j_z};
+  for (int column = 0; column < 9; ++column)
+    columns[column]->store_aligned(lanes[column]);
+  for (std::size_t lane = 0; lane < width; ++lane) {
+    add_pair(sums[first_sum[lane]], sums[second_sum[lane]], lanes[0][lane], lanes[1][lane],
+             lanes[2][lane], lanes[3][lane], lanes[4][lane], lanes[5][lane], lanes[6][lane],
+             lanes[7][lane], lanes[8][lane]);
+  }
+}
+
+#if defined(__AVX512F__)
+// Eight columns of eight lanes to eight rows (one ParticleSum per lane), the
+// last two columns zero: unpack pairs of columns, interleave 128-bit pieces,
+// then join 256-bit halves (22 shuffles).
+[[gnu::always_inline]] inline void transpose_to_rows(const __m512d* column, __m512d* row) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d t0 = _mm512_unpacklo_pd(column[0], column[1]);
+  const __m512d t1 = _mm512_unpackhi_pd(column[0], column[1]);
+  const __m512d t2 = _mm512_unpacklo_pd(column[2], column[3]);
+  const __m512d t3 = _mm512_unpackhi_pd(column[2], column[3]);
+  const __m512d t4 = _mm512_unpacklo_pd(column[4], column[5]);
+  const __m512d t5 = _mm512_unpackhi_pd(column[4], column[5]);
+  // t(2m + e) holds columns 2m, 2m+1 of lanes e, e+2, e+4, e+6, one lane per
+  // 128-bit piece. Pieces 0, 1 of a and b, then 2, 3: columns 0–3 of two lanes.
+  const __m512i low = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
+  const __m512i high = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+  const __m512d u0 = _mm512_permutex2var_pd(t0, low, t2);    // lanes 0, 2: columns 0–3
+  const __m512d u1 = _mm512_permutex2var_pd(t0, high, t2);   // lanes 4, 6
+  const __m512d u2 = _mm512_permutex2var_pd(t1, low, t3);    // lanes 1, 3
+  const __m512d u3 = _mm512_permutex2var_pd(t1, high, t3);   // lanes 5, 7
+  const __m512d v0 = _mm512_permutex2var_pd(t4, low, zero);  // lanes 0, 2: columns 4–7
+  const __m512d v1 = _mm512_permutex2var_pd(t4, high, zero);
+  const __m512d v2 = _mm512_permutex2var_pd(t5, low, zero);
+  const __m512d v3 = _mm512_permutex2var_pd(t5, high, zero);
+  // 256-bit half 0 of u and v, then half 1.
+  row[0] = _mm512_shuffle_f64x2(u0, v0, 0x44);
+  row[2] = _mm512_shuffle_f64x2(u0, v0, 0xEE);
+  row[4] = _mm512_shuffle_f64x2(u1, v1, 0x44);
+  row[6] = _mm512_shuffle_f64x2(u1, v1, 0xEE);
+  row[1] = _mm512_shuffle_f64x2(u2, v2, 0x44);
+  row[3] = _mm512_shuffle_f64x2(u2, v2, 0xEE);
+  row[5] = _mm512_shuffle_f64x2(u3, v3, 0x44);
+  row[7] = _mm512_shuffle_f64x2(u3, v3, 0xEE);
+}
+
+// AVX-512: each lane's contribution as one row of 8 doubles, added to its
+// particle's sum with one load, one add and one store.
+template <class Real>
+[[gnu::always_inline]] inline void add_lanes_to_sums(ParticleSum* sums,
+                                                     const std::uint32_t* first_sum,
+                                                     const std::uint32_t* second_sum,
+                                                     const Contribution<Real>& c, xsimd::avx512f) {
+  const __m512d i_columns[6] = {c.force_x,    c.force_y,    c.force_z,
+                                c.torque_i_x, c.torque_i_y, c.torque_i_z};
+  const __m512d j_columns[6] = {-c.force_x,   -c.force_y,   -c.force_z,
+                                c.torque_j_x, c.torque_j_y, c.torque_j_z};
+  __m512d i_rows[8], j_rows[8];
+  transpose_to_rows(i_columns, i_rows);
+  transpose_to_rows(j_columns, j_rows);
+  for (int lane = 0; lane < 8; ++lane) {
+    double* i = &sums[first_sum[lane]].force_x;
+    _mm512_store_pd(i, _mm512_add_pd(_mm512_load_pd(i), i_rows[lane]));
+    double* j = &sums[second_sum[lane]].force_x;
+    _mm512_store_pd(j, _mm512_add_pd(_mm512_load_pd(j), j_rows[lane]));
+  }
+}
+#endif
+
 template <class Arch>
 struct Lanes<xsimd::batch<double, Arch>> {
   using Real = xsimd::batch<double, Arch>;
@@ -123,6 +235,11 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
   static PartnerLanes<Real> partner(const Kinematics* records, const std::int64_t* index) {
     return load_partners<Real>(records, index, Arch{});
+  }
+
+  static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
+                          const std::uint32_t* second_sum, const Contribution<Real>& c) {
+    add_lanes_to_sums<Real>(sums, first_sum, second_sum, c, Arch{});
   }
 
   // Lanes to records: through the stack, which the compiler keeps in L1.
@@ -174,8 +291,10 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     // Pairs within the skin only need nothing more, unless the energy budget
     // must see the force of a contact that has just ended.
     if (!track_energy && L::none(touching)) {
-      for (std::size_t lane = 0; lane < L::width; ++lane)
-        pairs.results[k + lane] = PairResult{};
+      if (args.store_results) {
+        for (std::size_t lane = 0; lane < L::width; ++lane)
+          pairs.results[k + lane] = PairResult{};
+      }
       if (args.store_history) {
         L::store(&pairs.spring_x[k], zero);
         L::store(&pairs.spring_y[k], zero);
@@ -239,8 +358,19 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
       L::store(&pairs.last_force_y[k], out.force_y);
       L::store(&pairs.last_force_z[k], out.force_z);
     }
-    L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
-                     out.torque_y, out.torque_z, half_overlap);
+    if (args.store_results)
+      L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
+                       out.torque_y, out.torque_z, half_overlap);
+    const Contribution<Real> contribution{out.force_x,
+                                          out.force_y,
+                                          out.force_z,
+                                          lever_i * out.torque_x,
+                                          lever_i * out.torque_y,
+                                          lever_i * out.torque_z,
+                                          lever_j * out.torque_x,
+                                          lever_j * out.torque_y,
+                                          lever_j * out.torque_z};
+    L::add_to_sums(args.sums, &pairs.first_sum[k], &pairs.second_sum[k], contribution);
   }
 }
 

@@ -193,6 +193,7 @@ std::int64_t Simulation::index_of(std::int64_t identifier) const {
 }
 
 void Simulation::invalidate() {
+  pair_results_current_ = false;
   rebuild_due_ = true;
   forces_due_ = true;
   kinematics_current_ = false;
@@ -229,60 +230,6 @@ void Simulation::rebuild() {
   times_.neighbour += seconds_since(start);
 }
 
-void Simulation::assign_slices() {
-  // Equal work per slice: each particle costs about its gather entries (its
-  // pairs as i and as j) plus one for its integration. The grains are split by
-  // that work; the members (the plates) in the same proportion, which puts the
-  // plate spheres a thread owns next to its grains (both runs are in x order),
-  // so the gather reads few pair results written by the other core.
-  const std::size_t n = particles_.size();
-  const std::size_t free_count = std::min(free_count_, n);
-  const std::size_t members = n - free_count;
-  const std::size_t count = static_cast<std::size_t>(threads_);
-  const bool built = pairs_.gather_begin.size() == n + 1;
-  const auto work_before = [&](std::size_t q) -> double {
-    return static_cast<double>(q) + (built ? static_cast<double>(pairs_.gather_begin[q]) : 0.0);
-  };
-  std::vector<std::size_t> free_bounds(count + 1, free_count);
-  free_bounds[0] = 0;
-  std::size_t q = 0;
-  for (std::size_t t = 1; t < count; ++t) {
-    const double target =
-        work_before(free_count) * static_cast<double>(t) / static_cast<double>(count);
-    while (q < free_count && work_before(q) < target)
-      ++q;
-    free_bounds[t] = q;
-  }
-  // A slice's pairs are those whose first particle it owns, rounded to whole
-  // SIMD batches (pairs are sorted by first particle).
-  const auto first_pair_of = [&](std::size_t particle) -> std::size_t {
-    if (!built) return 0;
-    const auto begin = pairs_.first.begin(),
-               end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
-    const std::size_t first = static_cast<std::size_t>(
-        std::lower_bound(begin, end, static_cast<std::int64_t>(particle)) - begin);
-    return std::min(pairs_.padded_count(),
-                    (first + pair_padding - 1) / pair_padding * pair_padding);
-  };
-  slices_.assign(count, Slice{});
-  std::size_t member = free_count, pair = 0;
-  for (std::size_t t = 0; t < count; ++t) {
-    Slice& slice = slices_[t];
-    slice.free_begin = free_bounds[t];
-    slice.free_end = free_bounds[t + 1];
-    slice.member_begin = member;
-    member = t + 1 == count
-                 ? n
-                 : free_count + (free_count == 0 ? members * (t + 1) / count
-                                                 : members * free_bounds[t + 1] / free_count);
-    slice.member_end = member;
-    slice.pair_begin = pair;
-    pair = t + 1 == count ? pairs_.padded_count() : first_pair_of(free_bounds[t + 1]);
-    slice.pair_end = pair;
-  }
-  slice_largest_.assign(count, 0.0);
-}
-
 void Simulation::refresh_coefficients() {
   const int materials = materials_.size();
   const auto& p = particles_;
@@ -313,11 +260,11 @@ void Simulation::refresh_coefficients() {
   }
 }
 
-void Simulation::step() {
+void Simulation::step(PairResults results) {
   if (forces_due_) compute_forces();
   integrate_first_half();
   if (rebuild_due_) rebuild();
-  pair_forces(true);
+  pair_forces(true, results);
   gather_and_finish(true);
   update_groups_after_forces(true);
   time_ += settings_.time_step;
@@ -326,12 +273,12 @@ void Simulation::step() {
 
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s)
-    step();
+    step(s + 1 == steps ? PairResults::keep : PairResults::skip);
 }
 
 void Simulation::compute_forces() {
   if (rebuild_due_) rebuild();
-  pair_forces(false);
+  pair_forces(false, PairResults::keep);
   gather_and_finish(false);
   update_groups_after_forces(false);
   forces_due_ = false;
@@ -342,16 +289,33 @@ void Simulation::compute_forces() {
   }
 }
 
-void Simulation::pair_forces(bool advance_history) {
+void Simulation::pair_forces(bool advance_history, PairResults results) {
   const auto start = std::chrono::steady_clock::now();
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
-  const detail::PairPassArguments args{
-      &pairs_,         kinematics_.data(),     advance_history ? settings_.time_step : 0.0,
-      advance_history, settings_.track_energy, settings_.time_step};
+  const detail::PairPassArguments args{&pairs_,
+                                       kinematics_.data(),
+                                       advance_history ? settings_.time_step : 0.0,
+                                       advance_history,
+                                       settings_.track_energy,
+                                       settings_.time_step,
+                                       results == PairResults::keep,
+                                       pairs_.sums.data()};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
-  for_each_slice(
-      [&](std::size_t slice) { pass(args, slices_[slice].pair_begin, slices_[slice].pair_end); });
+  ParticleSum* sums = pairs_.sums.data();
+  const auto zero = [&](std::size_t begin, std::size_t end) {
+    std::fill(sums + begin, sums + end, ParticleSum{});
+  };
+  for_each_slice([&](std::size_t slice) {
+    for (std::size_t b = slices_[slice].block_begin; b < slices_[slice].block_end; ++b) {
+      const Slice& block = blocks_[b];
+      zero(block.free_begin, block.free_end);
+      zero(block.member_begin, block.member_end);
+      zero(block.cross_begin, block.cross_end);
+      pass(args, block.pair_begin, block.pair_end);
+    }
+  });
   kinematics_current_ = false;  // the gather changes velocities next
+  pair_results_current_ = results == PairResults::keep;
   times_.force += seconds_since(start);
 }
 

@@ -165,6 +165,7 @@ void Simulation::restore_state(const KernelState& state) {
   rebuild_due_ = state.rebuild_due;
   forces_due_ = state.forces_due;
   kinematics_current_ = false;
+  pair_results_current_ = false;  // not saved: the next force pass writes them
 }
 
 }  // namespace gouge

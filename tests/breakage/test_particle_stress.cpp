@@ -232,6 +232,11 @@ TEST(ParticleStress, RefusesAStaleNeighbourList) {
   stray.particle = 5;
   const std::vector<WallContact> walls{stray};
   EXPECT_THROW(breakage::particle_stress(*sim, walls, stress), std::invalid_argument);
+  // A step that skipped the per-pair results leaves nothing current to read.
+  sim->step(Simulation::PairResults::skip);
+  EXPECT_THROW(breakage::particle_stress(*sim, {}, stress), std::logic_error);
+  sim->step();
+  breakage::particle_stress(*sim, {}, stress);
 }
 
 }  // namespace

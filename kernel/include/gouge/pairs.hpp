@@ -22,6 +22,15 @@ struct alignas(64) PairResult {
   double unused;
 };
 
+// What the pair pass adds up for one particle (or one cross slot, below): the
+// sums of its pairs' forces and torques. One cache line, so a pair adds its
+// contribution with one load, one add and one store of 8 doubles.
+struct alignas(64) ParticleSum {
+  double force_x, force_y, force_z;     // N
+  double torque_x, torque_y, torque_z;  // N·m
+  double unused[2];
+};
+
 struct PairList {
   std::size_t count = 0;                      // real pairs; arrays are padded beyond it
   AlignedVector<std::int64_t> first, second;  // particle indices i < j
@@ -39,15 +48,30 @@ struct PairList {
   AlignedVector<double> dissipated_normal, dissipated_tangential, contact_work;
   // With energy tracked: the force on i of the last pass, N (the trapezoid's other end).
   AlignedVector<double> last_force_x, last_force_y, last_force_z;
-  // Results of the force pass, one cache line per pair: the gather reads each
-  // pair's result once for each partner, in an order that jumps around the
-  // list, so one line per pair beats seven separate arrays (measured: gouge-bench).
+  // Results of the force pass, one cache line per pair, for the observers
+  // that read single contacts; written only by passes that keep them
+  // (Simulation::PairResults, Simulation::pair_results_current()).
   AlignedVector<PairResult> results;
 
-  // Per-particle list for the gather: particle p's entries are
+  // Where the pair pass adds each pair's two contributions (Newton's third
+  // law: +F on i, −F on j): indices into `sums`. The pairs are cut into blocks
+  // that do not depend on the thread count (Simulation::assign_slices); a
+  // contribution to a particle of the pair's own block goes straight to that
+  // particle's sum (index = particle), one to a particle of another block to a
+  // cross slot of its own (index ≥ particle count), which only this pair
+  // writes. Padding entries point at the last sum, a sink nobody reads. So no
+  // two threads write one sum, and every sum is added up in pair order.
+  AlignedVector<std::uint32_t> first_sum, second_sum;
+  AlignedVector<ParticleSum> sums;  // particles, then cross slots, then the sink
+  // Particle p's cross slots are cross_sums[cross_begin[p] … cross_begin[p+1]),
+  // in pair order; the gather adds them to the particle's own sum.
+  AlignedVector<std::uint32_t> cross_begin, cross_sums;
+
+  // Each particle's pairs, for the per-particle observers (stress, potential
+  // energy, the breakage pass): particle p's entries are
   // gather_entries[gather_begin[p] … gather_begin[p+1]), each 2k + role for pair k
   // (role 0: p is i, 1: p is j); first its i entries, then its j entries, each
-  // in pair order. One list means one loop, so one mispredicted exit per particle.
+  // in pair order.
   AlignedVector<std::uint32_t> gather_begin, gather_entries;
 
   std::size_t padded_count() const { return first.size(); }

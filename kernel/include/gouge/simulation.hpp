@@ -87,12 +87,20 @@ class Simulation {
   int add_wall(const PlanarWall& wall);
   int add_group(const RigidGroup& group);
 
-  // Advances one step, or n steps.
-  void step();
+  // Advances one step, or n steps. Each pair's own result (pairs().results:
+  // force, torque, overlap) is what observers read; writing it costs about a
+  // sixth of a step, so a step may skip it (PairResults::skip) when nobody
+  // reads the results before the next step. run(n) skips it on all but its
+  // last step; compute_forces() always writes it.
+  enum class PairResults { keep, skip };
+  void step(PairResults results = PairResults::keep);
   void run(std::int64_t steps);
   // Recomputes forces and torques at the current state without advancing
   // contact history (as a run's first step needs; called by step() when due).
   void compute_forces();
+  // Whether pairs().results hold the last force pass's contacts (false after
+  // a step that skipped them, or once the particles changed).
+  bool pair_results_current() const { return pair_results_current_; }
   // Marks the particle arrays as changed from outside (positions edited, …):
   // forces are recomputed and neighbours rebuilt before the next step.
   void invalidate();
@@ -161,7 +169,7 @@ class Simulation {
   ContactEnergy<double> stored_energy() const;  // elastic energy in pair and wall contacts
   void pack_kinematics();
   void integrate_first_half();
-  void pair_forces(bool advance_history);
+  void pair_forces(bool advance_history, PairResults results);
   void gather_and_finish(bool finish_step);
   void update_groups_after_forces(bool finish_step);
   template <class Body>
@@ -190,6 +198,7 @@ class Simulation {
   AlignedVector<detail::Kinematics> kinematics_;
   bool kinematics_current_ = false;  // whether kinematics_ matches the particle arrays
   bool rebuild_due_ = true;
+  bool pair_results_current_ = false;
   bool forces_due_ = true;
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
@@ -200,13 +209,23 @@ class Simulation {
   // (both are sorted by cell, x slowest), and the pairs whose first particle is
   // one of its grains (a member is never first: members sort after all grains
   // and never pair with each other).
+  // A block is the same kind of run, cut by the particle count alone, never
+  // by the thread count: the pair pass adds each block's pairs into its own
+  // particles' sums (PairList::first_sum), so the blocks fix the order of
+  // every sum. A thread's slice is a run of whole blocks.
   struct Slice {
     std::size_t free_begin = 0, free_end = 0;
     std::size_t member_begin = 0, member_end = 0;
     std::size_t pair_begin = 0, pair_end = 0;
+    std::size_t cross_begin = 0, cross_end = 0;  // its pairs' cross slots in PairList::sums
+    std::size_t block_begin = 0, block_end = 0;  // a slice's blocks (a block: itself)
   };
+  std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
   std::vector<double> slice_largest_;
+  // Per slice: room for the grains one wall touches (gather.cpp), sized here
+  // so that a step allocates nothing.
+  std::vector<std::vector<std::uint32_t>> slice_wall_lists_;
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
   };

@@ -3,6 +3,7 @@
 // split into normal and tangential parts, for the series and the snapshots.
 
 #include <cstddef>
+#include <stdexcept>
 
 #include <Eigen/Core>
 
@@ -18,8 +19,14 @@ struct ContactForce {
 };
 
 // Calls visit(const ContactForce&) for every pair in contact, in pair order.
+// Needs the last force pass's pair results (Simulation::pair_results_current()).
 template <class Visit>
 void for_each_contact(const Simulation& simulation, Visit&& visit) {
+  if (!simulation.pair_results_current()) {
+    throw std::logic_error(
+        "for_each_contact: the pair results are not those of the last force pass (a step "
+        "skipped them); step with PairResults::keep before reading contacts");
+  }
   const ParticleStore& p = simulation.particles();
   const PairList& pairs = simulation.pairs();
   for (std::size_t k = 0; k < pairs.count; ++k) {

@@ -240,9 +240,11 @@ void Run::advance(std::int64_t steps) {
   const Clock::time_point started = Clock::now();
   follow_top_plate(*simulation_);
   if (servo_updates_every_step(config_, state_.phase)) {
+    // The pair results only for the last step, which the observers read.
     for (std::int64_t s = 0; s < steps; ++s) {
       update_servo(*simulation_, config_, state_.phase);
-      simulation_->step();
+      simulation_->step(s + 1 == steps ? Simulation::PairResults::keep
+                                       : Simulation::PairResults::skip);
     }
   } else {
     simulation_->run(steps);

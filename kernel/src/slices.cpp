@@ -1,0 +1,157 @@
+// Who computes what: the blocks (cut by the particle count alone) that fix the
+// order of every force sum, the threads' slices (runs of whole blocks), and
+// where the pair pass adds each pair's two contributions.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "gouge/simulation.hpp"
+
+namespace gouge {
+
+namespace {
+
+// Free grains per block, at least: blocks are a power of two in number, so
+// that 1, 2, 4, … threads get equal shares. Smaller blocks mean more pairs
+// across blocks, whose j (or i) contribution takes the cross-slot detour.
+constexpr std::size_t grains_per_block = 512;
+constexpr std::size_t largest_block_count = 64;
+
+std::size_t block_count(std::size_t free_grains) {
+  std::size_t count = 1;
+  while (2 * count <= largest_block_count && 2 * count * grains_per_block <= free_grains)
+    count *= 2;
+  return count;
+}
+
+}  // namespace
+
+void Simulation::assign_slices() {
+  // Equal work per block: each particle costs about its gather entries (its
+  // pairs as i and as j) plus one for its integration. The grains are split by
+  // that work; the members (the plates) in the same proportion, which puts the
+  // plate spheres of a block next to its grains (both runs are in x order), so
+  // few pairs cross blocks.
+  const std::size_t n = particles_.size();
+  const std::size_t free_count = std::min(free_count_, n);
+  const std::size_t members = n - free_count;
+  const std::size_t count = block_count(free_count);
+  const bool built = pairs_.gather_begin.size() == n + 1;
+  const auto work_before = [&](std::size_t q) -> double {
+    return static_cast<double>(q) + (built ? static_cast<double>(pairs_.gather_begin[q]) : 0.0);
+  };
+  std::vector<std::size_t> free_bounds(count + 1, free_count);
+  free_bounds[0] = 0;
+  std::size_t q = 0;
+  for (std::size_t b = 1; b < count; ++b) {
+    const double target =
+        work_before(free_count) * static_cast<double>(b) / static_cast<double>(count);
+    while (q < free_count && work_before(q) < target)
+      ++q;
+    free_bounds[b] = q;
+  }
+  // A block's pairs are those whose first particle it owns, rounded to whole
+  // SIMD batches (pairs are sorted by first particle); the few pairs of the
+  // next block's first grains that the rounding gives it add their i part
+  // through a cross slot.
+  const std::size_t real_pairs = built ? pairs_.count : 0;
+  const auto first_pair_of = [&](std::size_t particle) -> std::size_t {
+    if (!built) return 0;
+    const auto begin = pairs_.first.begin(),
+               end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
+    const std::size_t first = static_cast<std::size_t>(
+        std::lower_bound(begin, end, static_cast<std::int64_t>(particle)) - begin);
+    return std::min(pairs_.padded_count(),
+                    (first + pair_padding - 1) / pair_padding * pair_padding);
+  };
+  blocks_.assign(count, Slice{});
+  std::size_t member = free_count, pair = 0;
+  for (std::size_t b = 0; b < count; ++b) {
+    Slice& block = blocks_[b];
+    block.free_begin = free_bounds[b];
+    block.free_end = free_bounds[b + 1];
+    block.member_begin = member;
+    member = b + 1 == count
+                 ? n
+                 : free_count + (free_count == 0 ? members * (b + 1) / count
+                                                 : members * free_bounds[b + 1] / free_count);
+    block.member_end = member;
+    block.pair_begin = pair;
+    pair = b + 1 == count ? (built ? pairs_.padded_count() : 0) : first_pair_of(free_bounds[b + 1]);
+    block.pair_end = pair;
+    block.block_begin = b;
+    block.block_end = b + 1;
+  }
+
+  // Where each pair's contributions go: its own block's particles directly,
+  // any other particle through a cross slot numbered in pair order.
+  std::vector<std::uint32_t> owner(n, 0);
+  for (std::size_t b = 0; b < count; ++b) {
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(blocks_[b].free_begin),
+              owner.begin() + static_cast<std::ptrdiff_t>(blocks_[b].free_end),
+              static_cast<std::uint32_t>(b));
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(blocks_[b].member_begin),
+              owner.begin() + static_cast<std::ptrdiff_t>(blocks_[b].member_end),
+              static_cast<std::uint32_t>(b));
+  }
+  const std::size_t padded = built ? pairs_.padded_count() : 0;
+  pairs_.first_sum.assign(padded, 0);
+  pairs_.second_sum.assign(padded, 0);
+  std::vector<std::uint32_t> slot_particle;  // the particle each cross slot belongs to
+  const auto target = [&](std::size_t particle, std::size_t b) -> std::uint32_t {
+    if (owner[particle] == b) return static_cast<std::uint32_t>(particle);
+    slot_particle.push_back(static_cast<std::uint32_t>(particle));
+    return static_cast<std::uint32_t>(n + slot_particle.size() - 1);
+  };
+  for (std::size_t b = 0; b < count; ++b) {
+    Slice& block = blocks_[b];
+    block.cross_begin = n + slot_particle.size();
+    for (std::size_t k = block.pair_begin; k < std::min(block.pair_end, real_pairs); ++k) {
+      pairs_.first_sum[k] = target(static_cast<std::size_t>(pairs_.first[k]), b);
+      pairs_.second_sum[k] = target(static_cast<std::size_t>(pairs_.second[k]), b);
+    }
+    block.cross_end = n + slot_particle.size();
+  }
+  const auto sink = static_cast<std::uint32_t>(n + slot_particle.size());
+  for (std::size_t k = real_pairs; k < padded; ++k)
+    pairs_.first_sum[k] = pairs_.second_sum[k] = sink;
+  pairs_.sums.assign(sink + 1, ParticleSum{});
+  // Each particle's cross slots, in slot (so pair) order.
+  pairs_.cross_begin.assign(n + 1, 0);
+  for (std::uint32_t particle : slot_particle)
+    ++pairs_.cross_begin[particle + 1];
+  for (std::size_t p = 0; p < n; ++p)
+    pairs_.cross_begin[p + 1] += pairs_.cross_begin[p];
+  pairs_.cross_sums.assign(slot_particle.size(), 0);
+  std::vector<std::uint32_t> fill(pairs_.cross_begin.begin(), pairs_.cross_begin.end() - 1);
+  for (std::size_t slot = 0; slot < slot_particle.size(); ++slot)
+    pairs_.cross_sums[fill[slot_particle[slot]]++] = static_cast<std::uint32_t>(n + slot);
+
+  // Each thread a run of whole blocks (equal work per block, so equal shares
+  // when the thread count divides the block count).
+  const std::size_t threads = static_cast<std::size_t>(threads_);
+  slices_.assign(threads, Slice{});
+  for (std::size_t t = 0; t < threads; ++t) {
+    Slice& slice = slices_[t];
+    slice.block_begin = count * t / threads;
+    slice.block_end = count * (t + 1) / threads;
+    if (slice.block_begin == slice.block_end) continue;  // more threads than blocks
+    const Slice& first = blocks_[slice.block_begin];
+    const Slice& last = blocks_[slice.block_end - 1];
+    slice.free_begin = first.free_begin;
+    slice.free_end = last.free_end;
+    slice.member_begin = first.member_begin;
+    slice.member_end = last.member_end;
+    slice.pair_begin = first.pair_begin;
+    slice.pair_end = last.pair_end;
+    slice.cross_begin = first.cross_begin;
+    slice.cross_end = last.cross_end;
+  }
+  slice_largest_.assign(threads, 0.0);
+  slice_wall_lists_.resize(threads);
+  for (std::size_t t = 0; t < threads; ++t)
+    slice_wall_lists_[t].resize(slices_[t].free_end - slices_[t].free_begin);
+}
+
+}  // namespace gouge
