@@ -225,7 +225,8 @@ void Simulation::rebuild() {
   built_y_ = particles_.position_y;
   built_z_ = particles_.position_z;
   rebuild_due_ = false;
-  kinematics_current_ = false;  // particles were reordered
+  kinematics_current_ = false;    // particles were reordered
+  pair_results_current_ = false;  // and the pair list is new
   ++times_.rebuilds;
   times_.neighbour += seconds_since(start);
 }

@@ -1,4 +1,5 @@
-// Who computes what: the blocks (cut by the particle count alone) that fix the
+// Who computes what: the blocks (cut by the particles and their pairs, never by
+// the thread count) that fix the
 // order of every force sum, the threads' slices (runs of whole blocks), and
 // where the pair pass adds each pair's two contributions.
 
@@ -15,7 +16,7 @@ namespace {
 // Free grains per block, at least: blocks are a power of two in number, so
 // that 1, 2, 4, … threads get equal shares. Smaller blocks mean more pairs
 // across blocks, whose j (or i) contribution takes the cross-slot detour.
-constexpr std::size_t grains_per_block = 512;
+constexpr std::size_t grains_per_block = 256;
 constexpr std::size_t largest_block_count = 64;
 
 std::size_t block_count(std::size_t free_grains) {

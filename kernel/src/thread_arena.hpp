@@ -6,7 +6,7 @@
 // per thread, each a run of whole blocks (slices.cpp): thread t always
 // integrates, computes the pairs of, and gathers the same particles, so what
 // one phase writes the next reads on the same core. Slices change who computes
-// what, never the result: the blocks, cut by the particle count alone, fix the
+// what, never the result: the blocks, cut without regard to the thread count, fix the
 // order of every sum. What decides the 2-thread speed-up is how much the slices share:
 // with cells ordered z slowest, the two halves of shear8k met on a plane
 // 11 mm × 1.6 mm wide and all plate spheres were one thread's, and 2 threads

@@ -1,8 +1,9 @@
 #pragma once
 // The half neighbour list as structure of arrays: one entry per pair (i < j by
 // index) within r_i + r_j + skin, sorted by i. Each entry carries its
-// precomputed law coefficients, its tangential spring (the contact history)
-// and, after the force pass, its contribution to the two particles.
+// precomputed law coefficients, its tangential spring (the contact history),
+// where the force pass adds its contribution to the two particles, and, after a
+// pass that keeps them, its result.
 
 #include <cstdint>
 

@@ -4,8 +4,9 @@
 // A step is velocity Verlet for translation and rotation:
 //   1. integrate:  v += ½ dt F/m, ω += ½ dt τ/I, x += dt v; rigid groups likewise
 //   2. neighbours: rebuilt when any particle moved more than skin/2 since the last build
-//   3. force:      per-pair Hertz–Mindlin over the half list (scalar or SIMD, threaded)
-//   4. gather:     per particle, its pairs' contributions in fixed order plus walls,
+//   3. force:      per-pair Hertz–Mindlin over the half list (scalar or SIMD, threaded);
+//                  each pair adds +F to i's sum and −F to j's (cross slots between blocks)
+//   4. gather:     per particle, its sum plus its cross slots in fixed order, plus walls,
 //                  then v += ½ dt F/m, ω += ½ dt τ/I
 // Results are bitwise identical for any thread count: every parallel loop
 // writes disjoint outputs and every sum runs in a fixed order.
@@ -209,8 +210,8 @@ class Simulation {
   // (both are sorted by cell, x slowest), and the pairs whose first particle is
   // one of its grains (a member is never first: members sort after all grains
   // and never pair with each other).
-  // A block is the same kind of run, cut by the particle count alone, never
-  // by the thread count: the pair pass adds each block's pairs into its own
+  // A block is the same kind of run, cut by the particles and their pair
+  // counts, never by the thread count: the pair pass adds each block's pairs into its own
   // particles' sums (PairList::first_sum), so the blocks fix the order of
   // every sum. A thread's slice is a run of whole blocks.
   struct Slice {

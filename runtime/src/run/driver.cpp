@@ -210,7 +210,8 @@ void Run::enter(Phase phase) {
   const Phase previous = state_.phase;
   state_.phase = phase;
   state_.phase_start_step = step;
-  if (phase_materials_differ(config_, previous, phase)) {
+  const bool new_law = phase_materials_differ(config_, previous, phase);
+  if (new_law) {
     // A new modulus or friction means new law coefficients: carry the state
     // over into a simulation built with the phase's materials. The contact
     // springs are kept; the forces are recomputed with the new law.
@@ -222,6 +223,13 @@ void Run::enter(Phase phase) {
   }
   // The phase's time step; the end of the run keeps the one breakage has set.
   if (phase != Phase::finished) simulation_->set_time_step(phase_time_step(config_, phase));
+  // The new law's forces now, with the top plate's backing wall where the next
+  // step puts it, so that this step's observers (and the servo's first look)
+  // read the new law's contacts rather than none.
+  if (new_law) {
+    follow_top_plate(*simulation_);
+    simulation_->compute_forces();
+  }
   if (phase == Phase::shearing) {
     state_.shear_start_step = step;
     state_.shear_start_time = simulation_->time();
