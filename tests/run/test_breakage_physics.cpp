@@ -7,7 +7,10 @@
 //     fragments, with friction 0.9, fill the force chains). One standard error,
 //     not three: the error is that of the shear within one run, and two runs
 //     that differ only in the last bits of the force sums (2026-12-17) gave rises
-//     of 0.043 and 0.013, so the scatter between runs is larger than it.
+//     of 0.043 and 0.013; the second failed three errors (0.023). The scatter
+//     between runs is about four times the error within one, so this is a loose
+//     threshold: a layer where breakage did not raise friction would pass about
+//     one run in six. jobs/sweep-friction-rise.toml is the stronger evidence.
 //   - The layer compacts: fragments fill the pores (paper Fig. 2b, 8b).
 //   - The number of broken grains falls as q_crit rises (25 → 60 MPa → inf: none).
 //   - Energy still balances, the breakage passes' share included.

@@ -1,7 +1,8 @@
 // The observers of a run read the contacts of the last force pass: with a
 // series row due at every step, a run passes the compaction → settling →
-// shearing changes (where the simulation is rebuilt with the next phase's
-// materials) and every row of the sheared layer sees its contacts.
+// shearing changes, the last of which rebuilds the simulation with the
+// shearing friction (Run::enter), and every row of the settling and sheared
+// layer sees its contacts, the row of the change itself included.
 
 #include <gtest/gtest.h>
 

@@ -40,12 +40,13 @@ struct ParticleStress {
 
 // Fills `stress` for every particle of `simulation`. `wall_contacts` are the
 // simulation's (Simulation::wall_contacts) at the same state. Valid after a
-// force pass (compute_forces() or step()): the pairs' forces are the last pass's
-// results. Runs on simulation.threads() threads (TBB); each particle sums its
-// pairs in its gather list's fixed order and then its walls in the given order,
-// so the result is bitwise the same for any thread count.
+// force pass that kept the per-pair results (compute_forces(), run(), or step()
+// without Simulation::PairResults::skip): the pairs' forces are its results. Runs on
+// simulation.threads() threads (TBB); each particle sums its pairs in its gather list's fixed order
+// and then its walls in the given order, so the result is bitwise the same for any thread count.
 // Throws std::logic_error if the neighbour list does not cover the particles
-// (no force pass yet since they changed) and std::invalid_argument if a wall
+// (no force pass yet since they changed) or the last pass skipped the per-pair
+// results (Simulation::pair_results_current()), and std::invalid_argument if a wall
 // contact names a particle out of range.
 void particle_stress(const Simulation& simulation, std::span<const WallContact> wall_contacts,
                      ParticleStress& stress);
