@@ -44,11 +44,13 @@ struct WallEnergy {
 // The wall as body j: a flat, infinitely massive plane moving with its velocity.
 // Called for a particle that overlaps the wall (δ > 0), or, with energy
 // tracked, that has just left it. Adds the force and torque.
-// Not inlined: it is rare, and inlined it crowds the gather loop's registers
-// (measured: the accumulators spilled to the stack, gather 30 → 39 ns per grain-step).
-[[gnu::noinline]] void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q,
-                                    double overlap, double history_time_step, bool store_history,
-                                    const WallEnergy& energy, double force[3], double torque[3]) {
+// Inline again now that it runs in its own loop over the listed grains (when
+// it sat in the loop over all grains, inlining spilled that loop's accumulators:
+// gather 30 → 39 ns per grain-step); measured in one run, shear8k gather 14.4 →
+// 12.0 ns per grain-step at one thread, 8.9 → 7.8 at two, same bits.
+inline void wall_contact(const WallView& wall, const ParticleStore& p, std::size_t q,
+                         double overlap, double history_time_step, bool store_history,
+                         const WallEnergy& energy, double force[3], double torque[3]) {
   const double normal[3] = {wall.normal_x, wall.normal_y, wall.normal_z};
   const double velocity[3] = {wall.velocity_x, wall.velocity_y, wall.velocity_z};
   double lever = 0.0;
