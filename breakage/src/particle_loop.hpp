@@ -28,15 +28,6 @@ inline void require_current_pairs(const Simulation& simulation, const char* call
   }
 }
 
-inline void require_current_results(const Simulation& simulation, const char* caller) {
-  require_current_pairs(simulation, caller);
-  if (!simulation.pair_results_current()) {
-    throw std::logic_error(std::string(caller) +
-                           ": the pair results are not those of the last force pass; call "
-                           "compute_forces(), run(), or step() without PairResults::skip first");
-  }
-}
-
 inline void require_wall_particles(const Simulation& simulation,
                                    std::span<const WallContact> wall_contacts, const char* caller) {
   const std::size_t count = simulation.particles().size();

@@ -27,7 +27,8 @@ Eigen::Matrix3d ParticleStress::tensor(std::size_t particle) const {
 void particle_stress(const Simulation& simulation, std::span<const WallContact> wall_contacts,
                      ParticleStress& stress) {
   constexpr const char* caller = "breakage::particle_stress";
-  detail::require_current_results(simulation, caller);
+  detail::require_current_pairs(simulation, caller);
+  const std::span<const PairResult> results = simulation.pair_results(caller);
   detail::require_wall_particles(simulation, wall_contacts, caller);
   const ParticleStore& p = simulation.particles();
   const PairList& pairs = simulation.pairs();
@@ -48,7 +49,7 @@ void particle_stress(const Simulation& simulation, std::span<const WallContact> 
       for (std::uint32_t m = pairs.gather_begin[q]; m < pairs.gather_begin[q + 1]; ++m) {
         const std::uint32_t entry = pairs.gather_entries[m];
         const std::size_t k = entry >> 1;
-        const PairResult& result = pairs.results[k];
+        const PairResult& result = results[k];
         if (!(result.half_overlap > 0.0)) continue;  // apart
         const auto i = static_cast<std::size_t>(pairs.first[k]);
         const auto j = static_cast<std::size_t>(pairs.second[k]);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "gouge/simulation.hpp"
 
@@ -33,16 +35,23 @@ Eigen::Vector3d Simulation::momentum() const {
   return total;
 }
 
-namespace {
-// δ of pair k at the current positions.
-double pair_overlap(const PairList& pairs, const ParticleStore& p, std::size_t k) {
-  const auto i = static_cast<std::size_t>(pairs.first[k]),
-             j = static_cast<std::size_t>(pairs.second[k]);
-  const double dx = p.position_x[j] - p.position_x[i] + pairs.shift_x[k];
+double Simulation::pair_overlap(std::size_t k) const {
+  const ParticleStore& p = particles_;
+  const auto i = static_cast<std::size_t>(pairs_.first[k]),
+             j = static_cast<std::size_t>(pairs_.second[k]);
+  const double dx = p.position_x[j] - p.position_x[i] + pairs_.shift_x[k];
   const double dy = p.position_y[j] - p.position_y[i], dz = p.position_z[j] - p.position_z[i];
-  return pairs.radius_sum[k] - std::sqrt(dx * dx + dy * dy + dz * dz);
+  return pairs_.radius_sum[k] - std::sqrt(dx * dx + dy * dy + dz * dz);
 }
-}  // namespace
+
+std::span<const PairResult> Simulation::pair_results(const char* reader) const {
+  if (!pair_results_current_) {
+    throw std::logic_error(std::string(reader) +
+                           ": the pair results are not those of the last force pass; call "
+                           "compute_forces(), run(), or step() without PairResults::skip first");
+  }
+  return {pairs_.results.data(), pairs_.count};
+}
 
 ContactEnergy<double> Simulation::stored_energy() const {
   const ParticleStore& p = particles_;
@@ -52,7 +61,7 @@ ContactEnergy<double> Simulation::stored_energy() const {
     total.tangential += energy.tangential;
   };
   for (std::size_t k = 0; k < pairs_.count; ++k) {
-    const double overlap = pair_overlap(pairs_, p, k);
+    const double overlap = pair_overlap(k);
     if (overlap <= 0.0) continue;
     const ContactCoefficients<double> c{pairs_.stiffness[k], pairs_.damping[k],
                                         pairs_.tangential_stiffness_ratio[k],
@@ -85,7 +94,7 @@ double Simulation::elastic_energy() const {
 std::int64_t Simulation::contact_count() const {
   std::int64_t contacts = 0;
   for (std::size_t k = 0; k < pairs_.count; ++k)
-    contacts += pair_overlap(pairs_, particles_, k) > 0.0 ? 1 : 0;
+    contacts += pair_overlap(k) > 0.0 ? 1 : 0;
   return contacts;
 }
 

@@ -22,7 +22,6 @@ struct PairPassArguments {
   bool track_energy;             // with store_history: accumulate each pair's dissipation
   double time_step;              // s, to turn dissipated power into energy
   bool store_results;            // write PairList::results (Simulation::PairResults::keep)
-  ParticleSum* sums;             // PairList::sums, zeroed for the pairs' block
 };
 
 // Processes pairs [begin, end); both are multiples of pair_padding.

@@ -269,6 +269,7 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   using lane::select;
   using lane::sqrt;
   PairList& pairs = *args.pairs;
+  ParticleSum* const sums = pairs.sums.data();  // zeroed for this block by the caller
   const Real history_time_step(args.history_time_step);
   const Real time_step(args.time_step);
   // With energy tracked, every pass records each pair's force (the trapezoid's
@@ -370,7 +371,7 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
                                           lever_j * out.torque_x,
                                           lever_j * out.torque_y,
                                           lever_j * out.torque_z};
-    L::add_to_sums(args.sums, &pairs.first_sum[k], &pairs.second_sum[k], contribution);
+    L::add_to_sums(sums, &pairs.first_sum[k], &pairs.second_sum[k], contribution);
   }
 }
 

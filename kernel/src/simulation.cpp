@@ -299,8 +299,7 @@ void Simulation::pair_forces(bool advance_history, PairResults results) {
                                        advance_history,
                                        settings_.track_energy,
                                        settings_.time_step,
-                                       results == PairResults::keep,
-                                       pairs_.sums.data()};
+                                       results == PairResults::keep};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   const auto zero = [&](std::size_t begin, std::size_t end) {

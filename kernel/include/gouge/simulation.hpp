@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "gouge/boundaries.hpp"
@@ -102,6 +103,10 @@ class Simulation {
   // Whether pairs().results hold the last force pass's contacts (false after
   // a step that skipped them, or once the particles changed).
   bool pair_results_current() const { return pair_results_current_; }
+  // The last force pass's result of each pair (pairs().count of them), for
+  // readers of single contacts; throws std::logic_error naming `reader` when
+  // they are not current.
+  std::span<const PairResult> pair_results(const char* reader) const;
   // Marks the particle arrays as changed from outside (positions edited, …):
   // forces are recomputed and neighbours rebuilt before the next step.
   void invalidate();
@@ -138,9 +143,10 @@ class Simulation {
   double kinetic_energy() const;  // J, translational + rotational of free grains
   double elastic_energy()
       const;  // J, stored in pair and wall contacts, U = 2/5 k_n δ² + ½ k_t |ξ|²
-  Eigen::Vector3d momentum() const;    // kg m/s, free grains
-  std::int64_t contact_count() const;  // pair contacts (δ > 0), walls excluded
-  EnergyBudget energy_budget() const;  // dissipations and work are zero unless tracked
+  Eigen::Vector3d momentum() const;          // kg m/s, free grains
+  std::int64_t contact_count() const;        // pair contacts (δ > 0), walls excluded
+  double pair_overlap(std::size_t k) const;  // δ of pair k at the current positions, m
+  EnergyBudget energy_budget() const;        // dissipations and work are zero unless tracked
   // Tells the budget that the stored elastic energy changed by `change` J
   // outside the contact law (a breakage pass replaced and moved particles), so
   // that the change is not taken for frictional dissipation, which the budget

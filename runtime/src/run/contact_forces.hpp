@@ -3,7 +3,7 @@
 // split into normal and tangential parts, for the series and the snapshots.
 
 #include <cstddef>
-#include <stdexcept>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -19,18 +19,14 @@ struct ContactForce {
 };
 
 // Calls visit(const ContactForce&) for every pair in contact, in pair order.
-// Needs the last force pass's pair results (Simulation::pair_results_current()).
+// Needs the last force pass's pair results (Simulation::pair_results() throws otherwise).
 template <class Visit>
 void for_each_contact(const Simulation& simulation, Visit&& visit) {
-  if (!simulation.pair_results_current()) {
-    throw std::logic_error(
-        "for_each_contact: the pair results are not those of the last force pass (a step "
-        "skipped them); step with PairResults::keep before reading contacts");
-  }
+  const std::span<const PairResult> results = simulation.pair_results("for_each_contact");
   const ParticleStore& p = simulation.particles();
   const PairList& pairs = simulation.pairs();
-  for (std::size_t k = 0; k < pairs.count; ++k) {
-    const PairResult& result = pairs.results[k];
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const PairResult& result = results[k];
     if (!(result.half_overlap > 0.0)) continue;
     ContactForce contact;
     contact.first = static_cast<std::size_t>(pairs.first[k]);

@@ -72,12 +72,9 @@ std::optional<std::string> check_health(const Simulation& simulation, const conf
   const PairList& pairs = simulation.pairs();
   for (std::size_t k = 0; k < pairs.count; ++k) {
     // From the positions, so the check holds whatever the last pass kept.
+    const double overlap = simulation.pair_overlap(k);
     const auto i = static_cast<std::size_t>(pairs.first[k]);
     const auto j = static_cast<std::size_t>(pairs.second[k]);
-    const double dx = p.position_x[j] - p.position_x[i] + pairs.shift_x[k];
-    const double dy = p.position_y[j] - p.position_y[i];
-    const double dz = p.position_z[j] - p.position_z[i];
-    const double overlap = pairs.radius_sum[k] - std::sqrt(dx * dx + dy * dy + dz * dz);
     const double smaller = std::min(p.radius[i], p.radius[j]);
     if (overlap > limits.largest_overlap * smaller || std::isnan(overlap)) {
       return fmt::format(
