@@ -17,6 +17,7 @@ add_library(gouge_kernel STATIC
   src/simulation.cpp
   src/slices.cpp
   src/state.cpp
+  src/wall_candidates.cpp
   src/wall_contacts.cpp
 )
 add_library(gouge::kernel ALIAS gouge_kernel)

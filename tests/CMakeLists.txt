@@ -13,6 +13,7 @@ add_executable(gouge-unit-tests
   unit/test_simd_scalar.cpp
   unit/test_threads.cpp
   unit/test_pair_sums.cpp
+  unit/test_wall_candidates.cpp
   unit/test_state.cpp
   unit/test_energy_budget.cpp
   unit/test_remove.cpp

@@ -32,18 +32,24 @@ struct Contribution {
   Real torque_j_x, torque_j_y, torque_j_z;
 };
 
+// One body's contribution (force, torque) added to its sum, as add_pair does for i.
+[[gnu::always_inline]] inline void add_row(ParticleSum& sum, double fx, double fy, double fz,
+                                           double tx, double ty, double tz) {
+  sum.force_x += fx;
+  sum.force_y += fy;
+  sum.force_z += fz;
+  sum.torque_x += tx;
+  sum.torque_y += ty;
+  sum.torque_z += tz;
+}
+
 // One pair's contribution, added to i's sum and then j's; x − F is x + (−F)
 // exactly, so every path (scalar, lanes through the stack, AVX-512 rows) gives
 // the same bits as long as it adds pair by pair in pair order.
 [[gnu::always_inline]] inline void add_pair(ParticleSum& i, ParticleSum& j, double fx, double fy,
                                             double fz, double tix, double tiy, double tiz,
                                             double tjx, double tjy, double tjz) {
-  i.force_x += fx;
-  i.force_y += fy;
-  i.force_z += fz;
-  i.torque_x += tix;
-  i.torque_y += tiy;
-  i.torque_z += tiz;
+  add_row(i, fx, fy, fz, tix, tiy, tiz);
   j.force_x -= fx;
   j.force_y -= fy;
   j.force_z -= fz;
@@ -74,6 +80,12 @@ struct Lanes<double> {
                           const std::uint32_t* second_sum, const Contribution<double>& c) {
     add_pair(sums[*first_sum], sums[*second_sum], c.force_x, c.force_y, c.force_z, c.torque_i_x,
              c.torque_i_y, c.torque_i_z, c.torque_j_x, c.torque_j_y, c.torque_j_z);
+  }
+  static void add_to_own_sums(ParticleSum* sums, const std::int64_t* particle,
+                              const double* columns, std::size_t valid) {
+    if (valid != 0)
+      add_row(sums[*particle], columns[0], columns[1], columns[2], columns[3], columns[4],
+              columns[5]);
   }
 };
 
@@ -168,6 +180,23 @@ template <class Real, class Arch>
   }
 }
 
+// Any instruction set: the first `valid` lanes' rows (force, torque) added to
+// their particles' own sums, through the stack.
+template <class Real, class Arch>
+[[gnu::always_inline]] inline void add_lanes_to_own_sums(ParticleSum* sums,
+                                                         const std::int64_t* particle,
+                                                         const Real* columns, std::size_t valid,
+                                                         Arch) {
+  constexpr std::size_t width = Real::size;
+  alignas(simd_alignment) double lanes[6][width];
+  for (int column = 0; column < 6; ++column)
+    columns[column].store_aligned(lanes[column]);
+  for (std::size_t lane = 0; lane < valid; ++lane) {
+    add_row(sums[particle[lane]], lanes[0][lane], lanes[1][lane], lanes[2][lane], lanes[3][lane],
+            lanes[4][lane], lanes[5][lane]);
+  }
+}
+
 #if defined(__AVX512F__)
 // Eight columns of eight lanes to eight rows (one ParticleSum per lane), the
 // last two columns zero: unpack pairs of columns, interleave 128-bit pieces,
@@ -224,6 +253,21 @@ template <class Real>
     _mm512_store_pd(j, _mm512_add_pd(_mm512_load_pd(j), j_rows[lane]));
   }
 }
+
+template <class Real>
+[[gnu::always_inline]] inline void add_lanes_to_own_sums(ParticleSum* sums,
+                                                         const std::int64_t* particle,
+                                                         const Real* columns, std::size_t valid,
+                                                         xsimd::avx512f) {
+  const __m512d as_registers[6] = {columns[0], columns[1], columns[2],
+                                   columns[3], columns[4], columns[5]};
+  __m512d rows[8];
+  transpose_to_rows(as_registers, rows);
+  for (std::size_t lane = 0; lane < valid; ++lane) {
+    double* sum = &sums[particle[lane]].force_x;
+    _mm512_store_pd(sum, _mm512_add_pd(_mm512_load_pd(sum), rows[lane]));
+  }
+}
 #endif
 
 template <class Arch>
@@ -240,6 +284,10 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
                           const std::uint32_t* second_sum, const Contribution<Real>& c) {
     add_lanes_to_sums<Real>(sums, first_sum, second_sum, c, Arch{});
+  }
+  static void add_to_own_sums(ParticleSum* sums, const std::int64_t* particle, const Real* columns,
+                              std::size_t valid) {
+    add_lanes_to_own_sums<Real>(sums, particle, columns, valid, Arch{});
   }
 
   // Lanes to records: through the stack, which the compiler keeps in L1.
@@ -261,6 +309,16 @@ struct Lanes<xsimd::batch<double, Arch>> {
   }
 };
 #endif
+
+// Entries k … k + width of the coefficient arrays of a PairList or WallCandidates.
+template <class Real, class Entries>
+[[gnu::always_inline]] inline ContactCoefficients<Real> load_coefficients(const Entries& entries,
+                                                                          std::size_t k) {
+  using L = Lanes<Real>;
+  return {L::load(&entries.stiffness[k]), L::load(&entries.damping[k]),
+          L::load(&entries.tangential_stiffness_ratio[k]),
+          L::load(&entries.tangential_damping_ratio[k]), L::load(&entries.friction[k])};
+}
 
 template <class Real>
 void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
@@ -323,12 +381,7 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     in.velocity_y = i.velocity_y - j.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
     in.velocity_z = i.velocity_z - j.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
 
-    ContactCoefficients<Real> coefficients;
-    coefficients.stiffness = L::load(&pairs.stiffness[k]);
-    coefficients.damping = L::load(&pairs.damping[k]);
-    coefficients.tangential_stiffness_ratio = L::load(&pairs.tangential_stiffness_ratio[k]);
-    coefficients.tangential_damping_ratio = L::load(&pairs.tangential_damping_ratio[k]);
-    coefficients.friction = L::load(&pairs.friction[k]);
+    const ContactCoefficients<Real> coefficients = load_coefficients<Real>(pairs, k);
     TangentialSpring<Real> spring{L::load(&pairs.spring_x[k]), L::load(&pairs.spring_y[k]),
                                   L::load(&pairs.spring_z[k])};
 

@@ -1,10 +1,16 @@
-// The scalar reference pair pass: the same loop, one pair at a time.
+// The scalar reference pair and wall passes: the same loops, one contact at a time.
 #include "pair_pass_impl.hpp"
+#include "wall_pass_impl.hpp"
 
 namespace gouge::detail {
 
 void pair_pass_scalar(const PairPassArguments& args, std::size_t begin, std::size_t end) {
   pair_pass<double>(args, begin, end);
+}
+
+void wall_pass_scalar(const WallPassArguments& args, const WallPassWall& wall, std::size_t begin,
+                      std::size_t end, std::size_t real_end) {
+  wall_pass<double>(args, wall, begin, end, real_end);
 }
 
 }  // namespace gouge::detail

@@ -5,6 +5,7 @@
 #include <xsimd/xsimd.hpp>
 
 #include "pair_pass.hpp"
+#include "wall_pass.hpp"
 
 namespace gouge {
 
@@ -79,6 +80,19 @@ PairPassFunction pair_pass_function(ForceKernel kernel) {
       return pair_pass_avx512;
     default:
       return pair_pass_scalar;
+  }
+}
+
+WallPassFunction wall_pass_function(ForceKernel kernel) {
+  switch (kernel) {
+    case ForceKernel::sse4_2:
+      return wall_pass_sse4_2;
+    case ForceKernel::avx2:
+      return wall_pass_avx2;
+    case ForceKernel::avx512:
+      return wall_pass_avx512;
+    default:
+      return wall_pass_scalar;
   }
 }
 }  // namespace detail

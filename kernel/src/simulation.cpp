@@ -16,6 +16,7 @@
 #include "neighbour.hpp"
 #include "pair_pass.hpp"
 #include "thread_arena.hpp"
+#include "wall_pass.hpp"
 
 namespace gouge {
 
@@ -220,10 +221,12 @@ void Simulation::rebuild() {
     retired_dissipation_.work += retired.work;
     refresh_coefficients();
   });
-  assign_slices();
+  // The wall candidates (assign_slices) are found from the built positions and walls.
   built_x_ = particles_.position_x;
   built_y_ = particles_.position_y;
   built_z_ = particles_.position_z;
+  built_walls_ = walls_;
+  assign_slices();
   rebuild_due_ = false;
   kinematics_current_ = false;    // particles were reordered
   pair_results_current_ = false;  // and the pair list is new
@@ -264,7 +267,7 @@ void Simulation::refresh_coefficients() {
 void Simulation::step(PairResults results) {
   if (forces_due_) compute_forces();
   integrate_first_half();
-  if (rebuild_due_) rebuild();
+  if (rebuild_due_ || walls_moved()) rebuild();
   pair_forces(true, results);
   gather_and_finish(true);
   update_groups_after_forces(true);
@@ -278,7 +281,7 @@ void Simulation::run(std::int64_t steps) {
 }
 
 void Simulation::compute_forces() {
-  if (rebuild_due_) rebuild();
+  if (rebuild_due_ || walls_moved()) rebuild();
   pair_forces(false, PairResults::keep);
   gather_and_finish(false);
   update_groups_after_forces(false);
@@ -302,6 +305,40 @@ void Simulation::pair_forces(bool advance_history, PairResults results) {
                                        results == PairResults::keep};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
+  ParticleStore& p = particles_;
+  const detail::WallPassArguments wall_args{sums,
+                                            kinematics_.data(),
+                                            args.history_time_step,
+                                            advance_history,
+                                            settings_.track_energy,
+                                            settings_.time_step,
+                                            p.field(wall_energy_fields_[0]).data(),
+                                            p.field(wall_energy_fields_[1]).data(),
+                                            p.field(wall_energy_fields_[2]).data(),
+                                            p.field(wall_energy_fields_[3]).data()};
+  std::array<detail::WallPassWall, max_walls> walls{};
+  const std::size_t wall_count = walls_.size();
+  for (std::size_t w = 0; w < wall_count; ++w) {
+    const PlanarWall& wall = walls_[w];
+    const auto& springs = wall_springs_[w];
+    const auto& last = wall_last_forces_[w];
+    walls[w] = detail::WallPassWall{wall.normal.x(),
+                                    wall.normal.y(),
+                                    wall.normal.z(),
+                                    wall.offset,
+                                    wall.velocity.x(),
+                                    wall.velocity.y(),
+                                    wall.velocity.z(),
+                                    wall_frictional_[w],
+                                    &wall_candidates_[w],
+                                    p.field(springs[0]).data(),
+                                    p.field(springs[1]).data(),
+                                    p.field(springs[2]).data(),
+                                    p.field(last[0]).data(),
+                                    p.field(last[1]).data(),
+                                    p.field(last[2]).data()};
+  }
+  const detail::WallPassFunction wall_pass = detail::wall_pass_function(kernel_);
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
@@ -312,6 +349,12 @@ void Simulation::pair_forces(bool advance_history, PairResults results) {
       zero(block.member_begin, block.member_end);
       zero(block.cross_begin, block.cross_end);
       pass(args, block.pair_begin, block.pair_end);
+      // Each wall's force on the block's grains, after their pairs'.
+      for (std::size_t w = 0; w < wall_count; ++w) {
+        const WallCandidates& candidates = wall_candidates_[w];
+        wall_pass(wall_args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
+                  candidates.block_real_end[b]);
+      }
     }
   });
   kinematics_current_ = false;  // the gather changes velocities next

@@ -150,9 +150,7 @@ void Simulation::assign_slices() {
     slice.cross_end = last.cross_end;
   }
   slice_largest_.assign(threads, 0.0);
-  slice_wall_lists_.resize(threads);
-  for (std::size_t t = 0; t < threads; ++t)
-    slice_wall_lists_[t].resize(slices_[t].free_end - slices_[t].free_begin);
+  assign_wall_candidates();
 }
 
 }  // namespace gouge

@@ -38,6 +38,7 @@ KernelState Simulation::save_state() const {
   state.built_y = built_y_;
   state.built_z = built_z_;
   state.walls = walls_;
+  state.built_walls = built_walls_;
   state.groups = groups_;
   state.time = time_;
   state.step = step_count_;
@@ -73,6 +74,8 @@ void Simulation::restore_state(const KernelState& state) {
       (state.built_x.size() != n || state.built_y.size() != n || state.built_z.size() != n)) {
     throw std::invalid_argument("kernel state: build positions do not match the particles");
   }
+  if (!state.rebuild_due && state.built_walls.size() != state.walls.size())
+    throw std::invalid_argument("kernel state: the walls at the last build do not match the walls");
   for (const auto& group : state.groups) {
     if (group.motion == RigidGroup::Motion::force_driven && !(group.mass > 0.0)) {
       throw std::invalid_argument("kernel state: force-driven group '" + group.name +
@@ -154,11 +157,13 @@ void Simulation::restore_state(const KernelState& state) {
   retired_wall_work_ = state.retired_wall_work;
   detail::build_gather_lists(pairs_, n);
   refresh_coefficients();
-  assign_slices();
-
+  // The wall candidates (assign_slices) are found from the built positions and walls.
   built_x_ = state.built_x;
   built_y_ = state.built_y;
   built_z_ = state.built_z;
+  built_walls_ = state.built_walls;
+  assign_slices();
+
   time_ = state.time;
   step_count_ = state.step;
   set_time_step(state.time_step);

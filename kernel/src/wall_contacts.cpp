@@ -4,7 +4,7 @@
 // result behind in the force pass.
 //
 // The wall is body j, a flat, infinitely massive plane (R* = r, m* = m), with the
-// coefficients the gather uses (wall_coefficients_, refreshed at rebuilds) and
+// coefficients the force pass uses (wall_coefficients_, refreshed at rebuilds) and
 // the law itself (detail::wall_law), evaluated with history_time_step = 0 on a copy
 // of the spring so that nothing of the state changes.
 
@@ -39,8 +39,8 @@ void Simulation::wall_contacts(std::vector<WallContact>& contacts) const {
                                             p.field(fields[2])[q]};
       const ContactEnergy<double> energy = contact_elastic_energy(coefficients, overlap, stored);
 
-      // The force exactly as the gather evaluates it (gather.cpp, wall_contact):
-      // its own δ expression and the shared input of wall_input.hpp.
+      // The force exactly as the wall pass evaluates it (wall_pass_impl.hpp):
+      // its δ expression and the input and law of wall_input.hpp.
       const double force_overlap =
           p.radius[q] - (wall.normal.x() * p.position_x[q] + wall.normal.y() * p.position_y[q] +
                          wall.normal.z() * p.position_z[q] - wall.offset);

@@ -1,7 +1,7 @@
 #pragma once
-// The contact-law input of a grain against a planar wall, shared by the gather
-// (which applies the force) and Simulation::wall_contacts (which reports it),
-// so both evaluate the same expression: the wall is body j, a flat infinitely
+// The contact-law input of a grain against a planar wall, as Simulation::
+// wall_contacts reports it; the wall pass (wall_pass_impl.hpp, which applies
+// the force) evaluates the same expressions lane by lane: the wall is body j, a flat infinitely
 // massive plane; n from the grain to the wall is −(wall normal); the lever to
 // the overlap centre is r − δ/2; the relative surface velocity is
 // u = v − v_wall + (r' ω) × n.

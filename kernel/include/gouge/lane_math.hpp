@@ -23,5 +23,8 @@ inline double max(double a, double b) {
 inline bool any(bool condition) {
   return condition;
 }
+inline bool all(bool condition) {
+  return condition;
+}
 
 }  // namespace gouge::lane

@@ -6,6 +6,7 @@
 // pass that keeps them, its result.
 
 #include <cstdint>
+#include <vector>
 
 #include "gouge/aligned.hpp"
 
@@ -77,6 +78,23 @@ struct PairList {
 
   std::size_t padded_count() const { return first.size(); }
   void resize(std::size_t real_count);  // allocates padded arrays, resets the padding
+};
+
+// The free grains that may touch one planar wall before the next rebuild: at
+// the last build, within the skin of the wall's plane (Simulation::
+// assign_wall_candidates). Until the next rebuild no grain moves more than
+// half the skin and the wall not more than half the skin along its normal, so
+// no other grain can reach it. The pair pass evaluates the wall law on these
+// alone, in SIMD batches, after each block's pairs.
+struct WallCandidates {
+  // Block b's candidates are entries [block_begin[b], block_begin[b + 1]), a
+  // whole number of SIMD batches; those from block_real_end[b] on are padding
+  // (copies of a real entry, whose lanes write nothing).
+  AlignedVector<std::int64_t> particle;
+  // The wall law's coefficients against each candidate (ContactCoefficients).
+  AlignedVector<double> stiffness, damping, tangential_stiffness_ratio, tangential_damping_ratio,
+      friction;
+  std::vector<std::size_t> block_begin, block_real_end;
 };
 
 }  // namespace gouge

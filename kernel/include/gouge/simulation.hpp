@@ -6,7 +6,9 @@
 //   2. neighbours: rebuilt when any particle moved more than skin/2 since the last build
 //   3. force:      per-pair Hertz–Mindlin over the half list (scalar or SIMD, threaded);
 //                  each pair adds +F to i's sum and −F to j's (cross slots between blocks)
-//   4. gather:     per particle, its sum plus its cross slots in fixed order, plus walls,
+//                  then each planar wall's law on the grains that may touch it, added to
+//                  their own sums
+//   4. gather:     per particle, its sum plus its cross slots in fixed order,
 //                  then v += ½ dt F/m, ω += ½ dt τ/I
 // Results are bitwise identical for any thread count: every parallel loop
 // writes disjoint outputs and every sum runs in a fixed order.
@@ -177,6 +179,10 @@ class Simulation {
   void pack_kinematics();
   void integrate_first_half();
   void pair_forces(bool advance_history, PairResults results);
+  // Whether a wall turned, appeared or moved more than half the skin along its
+  // normal since the last build, so that its candidates may miss a grain.
+  bool walls_moved() const;
+  void assign_wall_candidates();
   void gather_and_finish(bool finish_step);
   void update_groups_after_forces(bool finish_step);
   template <class Body>
@@ -193,6 +199,9 @@ class Simulation {
   PairList pairs_;
   std::vector<PlanarWall> walls_;
   std::vector<std::array<int, 3>> wall_springs_;  // particle fields holding each wall's ξ
+  std::vector<PlanarWall> built_walls_;           // the walls at the last build
+  // Per wall: the free grains that may touch it until the next rebuild.
+  std::vector<WallCandidates> wall_candidates_;
   // Law coefficients of each wall against each particle, refreshed at rebuilds.
   std::vector<std::vector<ContactCoefficients<double>>> wall_coefficients_;
   std::vector<bool>
@@ -230,9 +239,6 @@ class Simulation {
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
   std::vector<double> slice_largest_;
-  // Per slice: room for the grains one wall touches (gather.cpp), sized here
-  // so that a step allocates nothing.
-  std::vector<std::vector<std::uint32_t>> slice_wall_lists_;
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
   };

@@ -30,6 +30,8 @@ struct KernelState {
   bool budget_started = false;
   AlignedVector<double> built_x, built_y, built_z;  // m, positions at the last build
   std::vector<PlanarWall> walls;
+  // The walls at the last build: how far they moved since decides the next rebuild.
+  std::vector<PlanarWall> built_walls;
   std::vector<RigidGroup> groups;
   double time = 0.0;        // s
   std::int64_t step = 0;    // steps taken

@@ -160,6 +160,10 @@ void put_kernel_state(Checkpoint& checkpoint, const KernelState& state) {
   checkpoint.put_scalar("kernel/wall_count", static_cast<std::int64_t>(state.walls.size()));
   for (std::size_t w = 0; w < state.walls.size(); ++w)
     put_wall(checkpoint, "kernel/walls/" + std::to_string(w) + "/", state.walls[w]);
+  checkpoint.put_scalar("kernel/built_wall_count",
+                        static_cast<std::int64_t>(state.built_walls.size()));
+  for (std::size_t w = 0; w < state.built_walls.size(); ++w)
+    put_wall(checkpoint, "kernel/built_walls/" + std::to_string(w) + "/", state.built_walls[w]);
   checkpoint.put_scalar("kernel/group_count", static_cast<std::int64_t>(state.groups.size()));
   for (std::size_t g = 0; g < state.groups.size(); ++g)
     put_group(checkpoint, "kernel/groups/" + std::to_string(g) + "/", state.groups[g]);
@@ -219,6 +223,11 @@ KernelState get_kernel_state(const Checkpoint& checkpoint) {
   const auto walls = checkpoint.get_scalar<std::int64_t>("kernel/wall_count");
   for (std::int64_t w = 0; w < walls; ++w)
     state.walls.push_back(get_wall(checkpoint, "kernel/walls/" + std::to_string(w) + "/"));
+  const auto built_walls = checkpoint.get_scalar<std::int64_t>("kernel/built_wall_count");
+  for (std::int64_t w = 0; w < built_walls; ++w) {
+    state.built_walls.push_back(
+        get_wall(checkpoint, "kernel/built_walls/" + std::to_string(w) + "/"));
+  }
   const auto groups = checkpoint.get_scalar<std::int64_t>("kernel/group_count");
   for (std::int64_t g = 0; g < groups; ++g)
     state.groups.push_back(get_group(checkpoint, "kernel/groups/" + std::to_string(g) + "/"));

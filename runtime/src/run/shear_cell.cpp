@@ -160,8 +160,8 @@ void populate_shear_cell(Simulation& simulation, const Config& config,
   // centres. A grain cannot reach them (one of 90 µm rests at least 56 µm above
   // that plane in the plate's pockets), but a small fragment could slip
   // through the gaps of the corrugation (about 31 µm wide) and out of the
-  // layer. Without breakage they are left out: every wall costs each grain a
-  // test in the gather (measured on shear8k: the two cost about 10% of it).
+  // layer. Without breakage they are left out: each wall costs a little of
+  // every step (its law runs on the grains within the skin of it).
   if (!config.breakage.enabled) return;
   const PlatePositions plates = plate_positions(simulation);
   simulation.add_wall(

@@ -1,0 +1,74 @@
+// Which free grains each planar wall's law is evaluated on until the next
+// rebuild: those within the skin of the wall at the last build. Rebuilds come
+// when a particle has moved half the skin (integrate.cpp) or a wall half the
+// skin along its normal (walls_moved), so a grain outside the list cannot close
+// its gap to the wall, at most skin/2 + skin/2, before the next rebuild.
+
+#include <cmath>
+
+#include "gouge/simulation.hpp"
+
+namespace gouge {
+
+bool Simulation::walls_moved() const {
+  if (built_walls_.size() != walls_.size()) return true;
+  const double half_skin = 0.5 * settings_.skin;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const PlanarWall& now = walls_[w];
+    const PlanarWall& built = built_walls_[w];
+    if (now.normal != built.normal) return true;
+    if (!(std::abs(now.offset - built.offset) <= half_skin)) return true;
+  }
+  return false;
+}
+
+void Simulation::assign_wall_candidates() {
+  const std::size_t blocks = blocks_.size();
+  const bool built = built_x_.size() == particles_.size() && built_walls_.size() == walls_.size() &&
+                     wall_coefficients_.size() == walls_.size();
+  wall_candidates_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    WallCandidates& candidates = wall_candidates_[w];
+    candidates.particle.clear();
+    for (auto* array :
+         {&candidates.stiffness, &candidates.damping, &candidates.tangential_stiffness_ratio,
+          &candidates.tangential_damping_ratio, &candidates.friction})
+      array->clear();
+    candidates.block_begin.assign(blocks + 1, 0);
+    candidates.block_real_end.assign(blocks, 0);
+    // Before the first build nothing is listed; the rebuild every pass waits for lists them.
+    if (!built) continue;
+    const PlanarWall& wall = built_walls_[w];
+    const std::vector<ContactCoefficients<double>>& coefficients = wall_coefficients_[w];
+    const auto add = [&](std::size_t q) {
+      const ContactCoefficients<double>& c = coefficients[q];
+      candidates.particle.push_back(static_cast<std::int64_t>(q));
+      candidates.stiffness.push_back(c.stiffness);
+      candidates.damping.push_back(c.damping);
+      candidates.tangential_stiffness_ratio.push_back(c.tangential_stiffness_ratio);
+      candidates.tangential_damping_ratio.push_back(c.tangential_damping_ratio);
+      candidates.friction.push_back(c.friction);
+    };
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const Slice& block = blocks_[b];
+      candidates.block_begin[b] = candidates.particle.size();
+      for (std::size_t q = block.free_begin; q < block.free_end && q < coefficients.size(); ++q) {
+        // The gap between the grain's surface and the plane at the build, m:
+        // −δ of the wall pass's δ = r − (n·x − offset).
+        const double distance = wall.normal.x() * built_x_[q] + wall.normal.y() * built_y_[q] +
+                                wall.normal.z() * built_z_[q] - wall.offset;
+        if (distance - particles_.radius[q] <= settings_.skin) add(q);
+      }
+      candidates.block_real_end[b] = candidates.particle.size();
+      // Whole SIMD batches: pad with copies of the block's last candidate.
+      if (candidates.block_real_end[b] > candidates.block_begin[b]) {
+        const auto last = static_cast<std::size_t>(candidates.particle.back());
+        while (candidates.particle.size() % pair_padding != 0)
+          add(last);
+      }
+    }
+    candidates.block_begin[blocks] = candidates.particle.size();
+  }
+}
+
+}  // namespace gouge

@@ -1,0 +1,58 @@
+#pragma once
+// The planar walls' part of the force pass: for each wall's candidates in a
+// block (WallCandidates: the grains within the skin of it at the last build),
+// the wall law in SIMD batches, each grain's force and torque added to its own
+// sum after its pairs'. One
+// implementation per instruction set, compiled beside the pair pass in
+// pair_pass_<isa>.cpp; see wall_pass_impl.hpp.
+
+#include <cstddef>
+
+#include "gouge/pairs.hpp"
+#include "gouge/simd.hpp"
+#include "kinematics.hpp"
+
+namespace gouge::detail {
+
+// One wall as the pass sees it, copied out of the Simulation.
+struct WallPassWall {
+  double normal_x, normal_y, normal_z, offset;  // plane n·x = offset, n into the domain
+  double velocity_x, velocity_y, velocity_z;    // m/s, of the wall's surface
+  bool frictional;                              // whether any candidate has μ > 0
+  const WallCandidates* candidates;
+  // Per particle: the grain's spring ξ against this wall, m, and, with energy
+  // tracked, the wall's last force on it, N.
+  double *spring_x, *spring_y, *spring_z;
+  double *last_force_x, *last_force_y, *last_force_z;
+};
+
+struct WallPassArguments {
+  ParticleSum* sums;             // the pair pass's; a grain's own sum is sums[grain]
+  const Kinematics* kinematics;  // one record per particle, packed this step
+  double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
+  bool store_history;            // false: springs are read, not written
+  bool track_energy;
+  double time_step;  // s
+  // Per particle, with energy tracked: what all walls dissipated by normal and
+  // by tangential damping, the work their forces took from the relative motion,
+  // and the work moving walls did on the grain, J.
+  double *energy_normal, *energy_tangential, *energy_contact_work, *energy_work;
+};
+
+// Candidates [begin, end) of one wall, a block's run: multiples of pair_padding
+// apart; entries from real_end on are padding.
+using WallPassFunction = void (*)(const WallPassArguments&, const WallPassWall&, std::size_t begin,
+                                  std::size_t end, std::size_t real_end);
+
+void wall_pass_scalar(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                      std::size_t);
+void wall_pass_sse4_2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                      std::size_t);
+void wall_pass_avx2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                    std::size_t);
+void wall_pass_avx512(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                      std::size_t);
+
+WallPassFunction wall_pass_function(ForceKernel kernel);
+
+}  // namespace gouge::detail
