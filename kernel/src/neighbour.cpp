@@ -203,8 +203,8 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
                       for (std::size_t i = range.begin(); i < range.end(); ++i) {
                         std::size_t k = first_begin[i];
                         for_each_partner(i, [&](std::size_t j, double shift) {
-                          pairs.first[k] = static_cast<std::int64_t>(i);
-                          pairs.second[k] = static_cast<std::int64_t>(j);
+                          pairs.first[k] = static_cast<std::int32_t>(i);
+                          pairs.second[k] = static_cast<std::int32_t>(j);
                           pairs.shift_x[k] = shift;
                           ++k;
                         });

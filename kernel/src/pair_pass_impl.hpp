@@ -67,7 +67,7 @@ struct Lanes<double> {
   static double load(const double* p) { return *p; }
   static void store(double* p, double value) { *p = value; }
   static bool none(bool mask) { return !mask; }
-  static PartnerLanes<double> partner(const Kinematics* records, const std::int64_t* index) {
+  static PartnerLanes<double> partner(const Kinematics* records, const std::int32_t* index) {
     const Kinematics& k = records[*index];
     return {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
             k.velocity_y, k.velocity_z, k.spin_x,     k.spin_y, k.spin_z};
@@ -81,7 +81,7 @@ struct Lanes<double> {
     add_pair(sums[*first_sum], sums[*second_sum], c.force_x, c.force_y, c.force_z, c.torque_i_x,
              c.torque_i_y, c.torque_i_z, c.torque_j_x, c.torque_j_y, c.torque_j_z);
   }
-  static void add_to_own_sums(ParticleSum* sums, const std::int64_t* particle,
+  static void add_to_own_sums(ParticleSum* sums, const std::int32_t* particle,
                               const double* columns, std::size_t valid) {
     if (valid != 0)
       add_row(sums[*particle], columns[0], columns[1], columns[2], columns[3], columns[4],
@@ -93,7 +93,7 @@ struct Lanes<double> {
 // Any instruction set: the records' fields through the stack.
 template <class Real, class Arch>
 [[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int64_t* index, Arch) {
+                                                               const std::int32_t* index, Arch) {
   constexpr std::size_t width = Real::size;
   alignas(simd_alignment) double columns[10][width];
   for (std::size_t lane = 0; lane < width; ++lane) {
@@ -123,7 +123,7 @@ template <class Real, class Arch>
 
 // The twelve columns (x, y, z, r, vx, vy, vz, -, ωx, ωy, ωz, -) of four records.
 [[gnu::always_inline]] inline void load_four_records(const Kinematics* records,
-                                                     const std::int64_t* index, __m256d* columns) {
+                                                     const std::int32_t* index, __m256d* columns) {
   for (int quarter = 0; quarter < 3; ++quarter) {
     const auto row = [&](int lane) {
       return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
@@ -134,7 +134,7 @@ template <class Real, class Arch>
 
 template <class Real>
 [[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int64_t* index,
+                                                               const std::int32_t* index,
                                                                xsimd::avx2) {
   __m256d c[12];
   load_four_records(records, index, c);
@@ -145,7 +145,7 @@ template <class Real>
 #if defined(__AVX512F__)
 template <class Real>
 [[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int64_t* index,
+                                                               const std::int32_t* index,
                                                                xsimd::avx512f) {
   __m256d low[12], high[12];
   load_four_records(records, index, low);
@@ -184,7 +184,7 @@ template <class Real, class Arch>
 // their particles' own sums, through the stack.
 template <class Real, class Arch>
 [[gnu::always_inline]] inline void add_lanes_to_own_sums(ParticleSum* sums,
-                                                         const std::int64_t* particle,
+                                                         const std::int32_t* particle,
                                                          const Real* columns, std::size_t valid,
                                                          Arch) {
   constexpr std::size_t width = Real::size;
@@ -256,7 +256,7 @@ template <class Real>
 
 template <class Real>
 [[gnu::always_inline]] inline void add_lanes_to_own_sums(ParticleSum* sums,
-                                                         const std::int64_t* particle,
+                                                         const std::int32_t* particle,
                                                          const Real* columns, std::size_t valid,
                                                          xsimd::avx512f) {
   const __m512d as_registers[6] = {columns[0], columns[1], columns[2],
@@ -277,7 +277,7 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static Real load(const double* p) { return Real::load_aligned(p); }
   static void store(double* p, const Real& value) { value.store_aligned(p); }
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
-  static PartnerLanes<Real> partner(const Kinematics* records, const std::int64_t* index) {
+  static PartnerLanes<Real> partner(const Kinematics* records, const std::int32_t* index) {
     return load_partners<Real>(records, index, Arch{});
   }
 
@@ -285,7 +285,7 @@ struct Lanes<xsimd::batch<double, Arch>> {
                           const std::uint32_t* second_sum, const Contribution<Real>& c) {
     add_lanes_to_sums<Real>(sums, first_sum, second_sum, c, Arch{});
   }
-  static void add_to_own_sums(ParticleSum* sums, const std::int64_t* particle, const Real* columns,
+  static void add_to_own_sums(ParticleSum* sums, const std::int32_t* particle, const Real* columns,
                               std::size_t valid) {
     add_lanes_to_own_sums<Real>(sums, particle, columns, valid, Arch{});
   }
@@ -344,7 +344,10 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     const Real dy = j.position_y - i.position_y;
     const Real dz = j.position_z - i.position_z;
     const Real distance_squared = dx * dx + dy * dy + dz * dz;
-    const Real radius_sum = L::load(&pairs.radius_sum[k]);
+    // r_i + r_j from the records, as refresh_coefficients() stores it in
+    // PairList::radius_sum for the observers: same operands, same bits, and
+    // 8 bytes per pair less to stream.
+    const Real radius_sum = i.radius + j.radius;
     const auto touching = distance_squared < radius_sum * radius_sum;
 
     // Pairs within the skin only need nothing more, unless the energy budget

@@ -14,9 +14,12 @@ void PairList::resize(std::size_t real_count) {
     array->assign(padded, 0.0);
   }
   results.assign(padded, PairResult{});
-  // Padding entries pair particle 0 with itself at contact
-  // distance 0, so d² < (r_i + r_j)² never holds and they contribute nothing.
   radius_sum.assign(padded, 0.0);
+  // Padding entries pair particle 0 with its image 1e100 m away, so
+  // d² < (r_i + r_j)² never holds, everything stays finite, and they
+  // contribute nothing.
+  for (std::size_t k = real_count; k < padded; ++k)
+    shift_x[k] = padding_shift;
 }
 
 }  // namespace gouge

@@ -94,6 +94,11 @@ std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
                                 " is not a rigid group (have " + std::to_string(groups_.size()) +
                                 "); add the group first");
   }
+  if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument("a simulation holds at most " +
+                                std::to_string(std::numeric_limits<std::int32_t>::max()) +
+                                " particles (pairs index them with 32 bits)");
+  }
   particles_.append(spec, materials_.material(spec.material).density);
   invalidate();
   return particles_.id.back();
@@ -139,8 +144,8 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
       pairs_.first[k] = pairs_.second[k] = 0;
     } else {
-      pairs_.first[k] = i;
-      pairs_.second[k] = j;
+      pairs_.first[k] = static_cast<std::int32_t>(i);
+      pairs_.second[k] = static_cast<std::int32_t>(j);
     }
   }
   for (std::size_t q = 0; q < remove.size(); ++q) {

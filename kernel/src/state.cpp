@@ -16,8 +16,9 @@ KernelState Simulation::save_state() const {
     return std::decay_t<decltype(array)>(array.begin(),
                                          array.begin() + static_cast<std::ptrdiff_t>(pairs_.count));
   };
-  state.pair_first = real(pairs_.first);
-  state.pair_second = real(pairs_.second);
+  const auto real_count = static_cast<std::ptrdiff_t>(pairs_.count);
+  state.pair_first.assign(pairs_.first.begin(), pairs_.first.begin() + real_count);
+  state.pair_second.assign(pairs_.second.begin(), pairs_.second.begin() + real_count);
   state.pair_shift_x = real(pairs_.shift_x);
   state.spring_x = real(pairs_.spring_x);
   state.spring_y = real(pairs_.spring_y);

@@ -42,7 +42,7 @@ void Simulation::assign_wall_candidates() {
     const std::vector<ContactCoefficients<double>>& coefficients = wall_coefficients_[w];
     const auto add = [&](std::size_t q) {
       const ContactCoefficients<double>& c = coefficients[q];
-      candidates.particle.push_back(static_cast<std::int64_t>(q));
+      candidates.particle.push_back(static_cast<std::int32_t>(q));
       candidates.stiffness.push_back(c.stiffness);
       candidates.damping.push_back(c.damping);
       candidates.tangential_stiffness_ratio.push_back(c.tangential_stiffness_ratio);

@@ -20,7 +20,7 @@ namespace gouge::detail {
 
 // Per-particle values of the lanes' grains.
 template <class Real>
-[[gnu::always_inline]] inline Real gather_lanes(const double* values, const std::int64_t* index) {
+[[gnu::always_inline]] inline Real gather_lanes(const double* values, const std::int32_t* index) {
   if constexpr (std::is_same_v<Real, double>) {
     return values[*index];
   } else {
@@ -71,7 +71,7 @@ void wall_pass(const WallPassArguments& args, const WallPassWall& wall, std::siz
   const Real history_time_step(args.history_time_step);
 
   for (std::size_t k = begin; k < end; k += L::width) {
-    const std::int64_t* particle = &candidates.particle[k];
+    const std::int32_t* particle = &candidates.particle[k];
     const std::size_t valid = real_end > k ? std::min(L::width, real_end - k) : 0;
     const PartnerLanes<Real> grain = L::partner(args.kinematics, particle);
     // δ = r − (n·x − offset), the expression wall_contacts() reports.

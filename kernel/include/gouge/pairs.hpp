@@ -15,6 +15,8 @@ namespace gouge {
 // Pairs are padded to a multiple of this many entries with inert entries, so
 // every SIMD batch is full and no lane is handled by a scalar remainder loop.
 inline constexpr std::size_t pair_padding = 8;
+// The periodic image distance of a padding entry, m: far beyond any contact.
+inline constexpr double padding_shift = 1e100;
 
 struct alignas(64) PairResult {
   double force_x, force_y, force_z;  // N, force on i (−force on j)
@@ -34,8 +36,9 @@ struct alignas(64) ParticleSum {
 };
 
 struct PairList {
-  std::size_t count = 0;                      // real pairs; arrays are padded beyond it
-  AlignedVector<std::int64_t> first, second;  // particle indices i < j
+  std::size_t count = 0;  // real pairs; arrays are padded beyond it
+  // Particle indices i < j; 32 bits, which the pair pass streams every step.
+  AlignedVector<std::int32_t> first, second;
   AlignedVector<double> shift_x;  // periodic image: x_j − x_i + shift_x is the minimum image, m
   // Coefficients (ContactCoefficients) and the contact distance r_i + r_j.
   AlignedVector<double> radius_sum, stiffness, damping, tangential_stiffness_ratio,
@@ -90,7 +93,7 @@ struct WallCandidates {
   // Block b's candidates are entries [block_begin[b], block_begin[b + 1]), a
   // whole number of SIMD batches; those from block_real_end[b] on are padding
   // (copies of a real entry, whose lanes write nothing).
-  AlignedVector<std::int64_t> particle;
+  AlignedVector<std::int32_t> particle;
   // The wall law's coefficients against each candidate (ContactCoefficients).
   AlignedVector<double> stiffness, damping, tangential_stiffness_ratio, tangential_damping_ratio,
       friction;
