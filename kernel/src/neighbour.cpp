@@ -213,6 +213,48 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   build_gather_lists(pairs, n);
 }
 
+void order_pairs_in_blocks(const ParticleStore& particles,
+                           const std::vector<std::size_t>& grain_bounds, PairList& pairs) {
+  const std::size_t count = pairs.count;
+  const auto in_contact = [&](std::size_t k) {
+    const auto i = static_cast<std::size_t>(pairs.first[k]);
+    const auto j = static_cast<std::size_t>(pairs.second[k]);
+    const double dx = particles.position_x[j] - particles.position_x[i] + pairs.shift_x[k];
+    const double dy = particles.position_y[j] - particles.position_y[i];
+    const double dz = particles.position_z[j] - particles.position_z[i];
+    const double reach = particles.radius[i] + particles.radius[j];
+    return dx * dx + dy * dy + dz * dz < reach * reach;
+  };
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), 0u);
+  // Blocks follow each other in the list (sorted by i); the last block also
+  // takes any pair whose first particle is a member (none: members never pair
+  // with each other and sort after the grains).
+  std::size_t begin = 0;
+  for (std::size_t b = 1; b < grain_bounds.size(); ++b) {
+    std::size_t end = begin;
+    if (b + 1 == grain_bounds.size()) {
+      end = count;
+    } else {
+      while (end < count && static_cast<std::size_t>(pairs.first[end]) < grain_bounds[b])
+        ++end;
+    }
+    std::stable_partition(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                          order.begin() + static_cast<std::ptrdiff_t>(end),
+                          [&](std::uint32_t k) { return in_contact(k); });
+    begin = end;
+  }
+  const auto permute = [&](auto& array) {
+    const auto original = array;
+    for (std::size_t k = 0; k < count; ++k)
+      array[k] = original[order[k]];
+  };
+  permute(pairs.first);
+  permute(pairs.second);
+  permute(pairs.shift_x);
+  build_gather_lists(pairs, particles.size());
+}
+
 void build_gather_lists(PairList& pairs, std::size_t n) {
   // Each particle's pairs for the gather, in one list: first those where it is
   // i (pair order), then those where it is j (pair order); entry = 2k + role.

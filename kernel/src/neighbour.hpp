@@ -51,6 +51,16 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
 void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
                      double skin, PairList& pairs);
 
+// Reorders a fresh half list (sorted by i, no history yet) block by block:
+// the pairs whose first particle lies in [grain_bounds[b], grain_bounds[b + 1])
+// stay together, those in contact now (d < r_i + r_j) first, then the rest,
+// each part still sorted by i. Contacts last many steps, so the force pass
+// then meets whole SIMD batches of pairs apart, which it skips (measured on
+// shear8k at one thread, in one run: force phase 33.6 -> 28.2 ns per grain-step).
+// Rebuilds the gather lists.
+void order_pairs_in_blocks(const ParticleStore& particles,
+                           const std::vector<std::size_t>& grain_bounds, PairList& pairs);
+
 // Fills gather_begin and gather_entries from first and second (n particles).
 void build_gather_lists(PairList& pairs, std::size_t n);
 

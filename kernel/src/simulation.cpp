@@ -220,6 +220,7 @@ void Simulation::rebuild() {
     free_count_ = static_cast<std::size_t>(std::count_if(
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
+    detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_);
     const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
     retired_dissipation_.normal += retired.normal;
     retired_dissipation_.tangential += retired.tangential;

@@ -28,43 +28,53 @@ std::size_t block_count(std::size_t free_grains) {
 
 }  // namespace
 
-void Simulation::assign_slices() {
+std::vector<std::size_t> Simulation::block_grain_bounds() const {
   // Equal work per block: each particle costs about its gather entries (its
   // pairs as i and as j) plus one for its integration. The grains are split by
-  // that work; the members (the plates) in the same proportion, which puts the
-  // plate spheres of a block next to its grains (both runs are in x order), so
-  // few pairs cross blocks.
+  // that work.
   const std::size_t n = particles_.size();
   const std::size_t free_count = std::min(free_count_, n);
-  const std::size_t members = n - free_count;
   const std::size_t count = block_count(free_count);
   const bool built = pairs_.gather_begin.size() == n + 1;
   const auto work_before = [&](std::size_t q) -> double {
     return static_cast<double>(q) + (built ? static_cast<double>(pairs_.gather_begin[q]) : 0.0);
   };
-  std::vector<std::size_t> free_bounds(count + 1, free_count);
-  free_bounds[0] = 0;
+  std::vector<std::size_t> bounds(count + 1, free_count);
+  bounds[0] = 0;
   std::size_t q = 0;
   for (std::size_t b = 1; b < count; ++b) {
     const double target =
         work_before(free_count) * static_cast<double>(b) / static_cast<double>(count);
     while (q < free_count && work_before(q) < target)
       ++q;
-    free_bounds[b] = q;
+    bounds[b] = q;
   }
-  // A block's pairs are those whose first particle it owns, rounded to whole
-  // SIMD batches (pairs are sorted by first particle); the few pairs of the
-  // next block's first grains that the rounding gives it add their i part
-  // through a cross slot.
+  return bounds;
+}
+
+void Simulation::assign_slices() {
+  // The members (the plates) are split in the same proportion as the grains,
+  // which puts the plate spheres of a block next to its grains (both runs are
+  // in x order), so few pairs cross blocks.
+  const std::size_t n = particles_.size();
+  const std::size_t free_count = std::min(free_count_, n);
+  const std::size_t members = n - free_count;
+  const std::vector<std::size_t> free_bounds = block_grain_bounds();
+  const std::size_t count = free_bounds.size() - 1;
+  const bool built = pairs_.gather_begin.size() == n + 1;
+  // A block's pairs are those whose first particle it owns (the pair list
+  // holds them together, detail::order_pairs_in_blocks), rounded to whole SIMD
+  // batches; the few pairs of the next block that the rounding gives it add
+  // their i part through a cross slot.
   const std::size_t real_pairs = built ? pairs_.count : 0;
+  std::vector<std::size_t> first_before(n + 1, 0);  // pairs whose first particle is below p
+  for (std::size_t k = 0; k < real_pairs; ++k)
+    ++first_before[static_cast<std::size_t>(pairs_.first[k]) + 1];
+  for (std::size_t p = 0; p < n; ++p)
+    first_before[p + 1] += first_before[p];
   const auto first_pair_of = [&](std::size_t particle) -> std::size_t {
-    if (!built) return 0;
-    const auto begin = pairs_.first.begin(),
-               end = pairs_.first.begin() + static_cast<std::ptrdiff_t>(pairs_.count);
-    const std::size_t first = static_cast<std::size_t>(
-        std::lower_bound(begin, end, static_cast<std::int64_t>(particle)) - begin);
     return std::min(pairs_.padded_count(),
-                    (first + pair_padding - 1) / pair_padding * pair_padding);
+                    (first_before[particle] + pair_padding - 1) / pair_padding * pair_padding);
   };
   blocks_.assign(count, Slice{});
   std::size_t member = free_count, pair = 0;

@@ -1,6 +1,9 @@
 #pragma once
 // The half neighbour list as structure of arrays: one entry per pair (i < j by
-// index) within r_i + r_j + skin, sorted by i. Each entry carries its
+// index) within r_i + r_j + skin, in the order of the blocks that own their
+// first particles (Simulation::assign_slices); within a block, the pairs in
+// contact at the build first, then the rest, each part sorted by i
+// (detail::order_pairs_in_blocks). Each entry carries its
 // precomputed law coefficients, its tangential spring (the contact history),
 // where the force pass adds its contribution to the two particles, and, after a
 // pass that keeps them, its result.

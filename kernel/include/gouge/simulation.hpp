@@ -191,6 +191,8 @@ class Simulation {
   template <class Body>
   void for_each_slice(Body&& body);
   void assign_slices();
+  // Where the blocks cut the free grains: block b owns grains [bounds[b], bounds[b + 1]).
+  std::vector<std::size_t> block_grain_bounds() const;
 
   SimulationSettings settings_;
   MaterialTable materials_;
