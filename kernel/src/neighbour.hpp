@@ -56,7 +56,8 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
 // stay together, those in contact now (d < r_i + r_j) first, then the rest,
 // each part still sorted by i. Contacts last many steps, so the force pass
 // then meets whole SIMD batches of pairs apart, which it skips (measured on
-// shear8k at one thread, in one run: force phase 33.6 -> 28.2 ns per grain-step).
+// shear8k at one thread, medians of 4 in one run: force phase 31.6 -> 27.1 ns
+// per grain-step).
 // Rebuilds the gather lists.
 void order_pairs_in_blocks(const ParticleStore& particles,
                            const std::vector<std::size_t>& grain_bounds, PairList& pairs);

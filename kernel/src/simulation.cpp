@@ -143,6 +143,7 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
       pairs_.dissipated_normal[k] = pairs_.dissipated_tangential[k] = pairs_.contact_work[k] = 0.0;
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
       pairs_.first[k] = pairs_.second[k] = 0;
+      pairs_.shift_x[k] = padding_shift;  // inert, like padding, until the rebuild drops it
     } else {
       pairs_.first[k] = static_cast<std::int32_t>(i);
       pairs_.second[k] = static_cast<std::int32_t>(j);
@@ -220,6 +221,10 @@ void Simulation::rebuild() {
     free_count_ = static_cast<std::size_t>(std::count_if(
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
+    // Gather entries (2k + role) and sum targets are 32-bit.
+    if (pairs_.count >= (std::size_t{1} << 31) - pair_padding - 1)
+      throw std::runtime_error("the neighbour list holds " + std::to_string(pairs_.count) +
+                               " pairs; at most 2^31 - 1 are allowed");
     detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_);
     const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
     retired_dissipation_.normal += retired.normal;

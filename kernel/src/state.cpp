@@ -1,6 +1,7 @@
 // Saving and restoring the complete state (gouge/state.hpp).
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,8 @@ KernelState Simulation::save_state() const {
 void Simulation::restore_state(const KernelState& state) {
   const std::size_t n = state.particles.size();
   const std::size_t count = state.pair_first.size();
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument("kernel state: more particles than pairs can index (2^31 - 1)");
   for (const auto* array : {&state.pair_second}) {
     if (array->size() != count)
       throw std::invalid_argument("kernel state: pair arrays differ in length");

@@ -2,8 +2,11 @@
 // rebuild: those within the skin of the wall at the last build. Rebuilds come
 // when a particle has moved half the skin (integrate.cpp) or a wall half the
 // skin along its normal (walls_moved), so a grain outside the list cannot close
-// its gap to the wall, at most skin/2 + skin/2, before the next rebuild.
+// its gap to the wall, at most skin/2 + skin/2, before the next rebuild. A wall
+// whose normal changes at all calls a rebuild: a slowly turning wall rebuilds
+// every step (none of gouge's set-ups turns one).
 
+#include <array>
 #include <cmath>
 
 #include "gouge/simulation.hpp"
@@ -40,6 +43,13 @@ void Simulation::assign_wall_candidates() {
     if (!built) continue;
     const PlanarWall& wall = built_walls_[w];
     const std::vector<ContactCoefficients<double>>& coefficients = wall_coefficients_[w];
+    const std::array<const double*, 3> springs = {particles_.field(wall_springs_[w][0]).data(),
+                                                  particles_.field(wall_springs_[w][1]).data(),
+                                                  particles_.field(wall_springs_[w][2]).data()};
+    const std::array<const double*, 3> last_force = {
+        particles_.field(wall_last_forces_[w][0]).data(),
+        particles_.field(wall_last_forces_[w][1]).data(),
+        particles_.field(wall_last_forces_[w][2]).data()};
     const auto add = [&](std::size_t q) {
       const ContactCoefficients<double>& c = coefficients[q];
       candidates.particle.push_back(static_cast<std::int32_t>(q));
@@ -54,10 +64,19 @@ void Simulation::assign_wall_candidates() {
       candidates.block_begin[b] = candidates.particle.size();
       for (std::size_t q = block.free_begin; q < block.free_end && q < coefficients.size(); ++q) {
         // The gap between the grain's surface and the plane at the build, m:
-        // −δ of the wall pass's δ = r − (n·x − offset).
+        // −δ of the wall pass's δ = r − (n·x − offset), with a margin for the
+        // rounding of the two expressions.
         const double distance = wall.normal.x() * built_x_[q] + wall.normal.y() * built_y_[q] +
                                 wall.normal.z() * built_z_[q] - wall.offset;
-        if (distance - particles_.radius[q] <= settings_.skin) add(q);
+        const double radius = particles_.radius[q];
+        const bool near = distance - radius <= settings_.skin + 1e-12 * (radius + settings_.skin);
+        // A grain the wall has just left (it jumped or turned away) keeps its
+        // spring or last force until the pass evaluates it once more apart,
+        // as the contact's end must be seen.
+        const bool remembered = springs[0][q] != 0.0 || springs[1][q] != 0.0 ||
+                                springs[2][q] != 0.0 || last_force[0][q] != 0.0 ||
+                                last_force[1][q] != 0.0 || last_force[2][q] != 0.0;
+        if (near || remembered) add(q);
       }
       candidates.block_real_end[b] = candidates.particle.size();
       // Whole SIMD batches: pad with copies of the block's last candidate.

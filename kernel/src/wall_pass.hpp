@@ -18,7 +18,7 @@ namespace gouge::detail {
 struct WallPassWall {
   double normal_x, normal_y, normal_z, offset;  // plane n·x = offset, n into the domain
   double velocity_x, velocity_y, velocity_z;    // m/s, of the wall's surface
-  bool frictional;                              // whether any candidate has μ > 0
+  bool frictional;                              // whether any free grain has μ > 0 against it
   const WallCandidates* candidates;
   // Per particle: the grain's spring ξ against this wall, m, and, with energy
   // tracked, the wall's last force on it, N.

@@ -7,9 +7,15 @@
 #include <new>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace gouge {
 
 inline constexpr std::size_t simd_alignment = 64;  // bytes; one cache line, one AVX-512 register
+inline constexpr std::size_t huge_page = std::size_t{2} << 20;            // bytes
+inline constexpr std::size_t huge_page_threshold = std::size_t{4} << 20;  // bytes
 
 template <class T>
 struct AlignedAllocator {
@@ -19,14 +25,24 @@ struct AlignedAllocator {
   AlignedAllocator(const AlignedAllocator<U>&) noexcept {}
 
   T* allocate(std::size_t count) {
+    // Large arrays in 2 MB pages where the system offers them on request
+    // (Linux transparent huge pages, "madvise"): a step streams a dozen pair
+    // arrays at once, which at 10⁵ grains span more memory than the 4 kB pages'
+    // translation cache covers.
+    const std::size_t alignment =
+        count * sizeof(T) >= huge_page_threshold ? huge_page : simd_alignment;
     // std::aligned_alloc needs a size that is a multiple of the alignment.
-    const std::size_t bytes =
-        (count * sizeof(T) + simd_alignment - 1) / simd_alignment * simd_alignment;
-    void* memory = std::aligned_alloc(simd_alignment, bytes == 0 ? simd_alignment : bytes);
+    const std::size_t bytes = (count * sizeof(T) + alignment - 1) / alignment * alignment;
+    void* memory = std::aligned_alloc(alignment, bytes == 0 ? alignment : bytes);
     if (memory == nullptr) throw std::bad_alloc();
+#if defined(__linux__)
+    if (alignment == huge_page) madvise(memory, bytes, MADV_HUGEPAGE);
+#endif
     return static_cast<T*>(memory);
   }
-  void deallocate(T* pointer, std::size_t) noexcept { std::free(pointer); }
+  void deallocate(T* pointer, std::size_t) noexcept {
+    std::free(pointer);
+  }
 
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const noexcept {

@@ -3,7 +3,8 @@
 //
 // A step is velocity Verlet for translation and rotation:
 //   1. integrate:  v += ½ dt F/m, ω += ½ dt τ/I, x += dt v; rigid groups likewise
-//   2. neighbours: rebuilt when any particle moved more than skin/2 since the last build
+//   2. neighbours: rebuilt when any particle, or any wall along its normal, moved more
+//                  than skin/2 since the last build
 //   3. force:      per-pair Hertz–Mindlin over the half list (scalar or SIMD, threaded);
 //                  each pair adds +F to i's sum and −F to j's (cross slots between blocks)
 //                  then each planar wall's law on the grains that may touch it, added to

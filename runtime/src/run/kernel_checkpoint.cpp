@@ -223,7 +223,11 @@ KernelState get_kernel_state(const Checkpoint& checkpoint) {
   const auto walls = checkpoint.get_scalar<std::int64_t>("kernel/wall_count");
   for (std::int64_t w = 0; w < walls; ++w)
     state.walls.push_back(get_wall(checkpoint, "kernel/walls/" + std::to_string(w) + "/"));
-  const auto built_walls = checkpoint.get_scalar<std::int64_t>("kernel/built_wall_count");
+  // Checkpoints written before the walls at the last build were kept have
+  // none: the resumed run rebuilds its neighbour list first (set below).
+  const bool has_built_walls = checkpoint.contains("kernel/built_wall_count");
+  const auto built_walls =
+      has_built_walls ? checkpoint.get_scalar<std::int64_t>("kernel/built_wall_count") : 0;
   for (std::int64_t w = 0; w < built_walls; ++w) {
     state.built_walls.push_back(
         get_wall(checkpoint, "kernel/built_walls/" + std::to_string(w) + "/"));
@@ -235,7 +239,8 @@ KernelState get_kernel_state(const Checkpoint& checkpoint) {
   state.time = checkpoint.get_scalar<double>("kernel/time");
   state.step = checkpoint.get_scalar<std::int64_t>("kernel/step");
   state.time_step = checkpoint.get_scalar<double>("kernel/time_step");
-  state.rebuild_due = checkpoint.get_scalar<std::int64_t>("kernel/rebuild_due") != 0;
+  state.rebuild_due =
+      checkpoint.get_scalar<std::int64_t>("kernel/rebuild_due") != 0 || !has_built_walls;
   state.forces_due = checkpoint.get_scalar<std::int64_t>("kernel/forces_due") != 0;
   return state;
 }
