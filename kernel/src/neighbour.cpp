@@ -217,13 +217,9 @@ void order_pairs_in_blocks(const ParticleStore& particles,
                            const std::vector<std::size_t>& grain_bounds, PairList& pairs) {
   const std::size_t count = pairs.count;
   const auto in_contact = [&](std::size_t k) {
-    const auto i = static_cast<std::size_t>(pairs.first[k]);
-    const auto j = static_cast<std::size_t>(pairs.second[k]);
-    const double dx = particles.position_x[j] - particles.position_x[i] + pairs.shift_x[k];
-    const double dy = particles.position_y[j] - particles.position_y[i];
-    const double dz = particles.position_z[j] - particles.position_z[i];
-    const double reach = particles.radius[i] + particles.radius[j];
-    return dx * dx + dy * dy + dz * dz < reach * reach;
+    const double reach = particles.radius[static_cast<std::size_t>(pairs.first[k])] +
+                         particles.radius[static_cast<std::size_t>(pairs.second[k])];
+    return pair_distance_squared(pairs, particles, k) < reach * reach;
   };
   std::vector<std::uint32_t> order(count);
   std::iota(order.begin(), order.end(), 0u);

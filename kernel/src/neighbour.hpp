@@ -51,6 +51,17 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
 void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
                      double skin, PairList& pairs);
 
+// |x_j − x_i|² of pair k under its periodic image, m², from the particle arrays.
+inline double pair_distance_squared(const PairList& pairs, const ParticleStore& particles,
+                                    std::size_t k) {
+  const auto i = static_cast<std::size_t>(pairs.first[k]);
+  const auto j = static_cast<std::size_t>(pairs.second[k]);
+  const double dx = particles.position_x[j] - particles.position_x[i] + pairs.shift_x[k];
+  const double dy = particles.position_y[j] - particles.position_y[i];
+  const double dz = particles.position_z[j] - particles.position_z[i];
+  return dx * dx + dy * dy + dz * dz;
+}
+
 // Reorders a fresh half list (sorted by i, no history yet) block by block:
 // the pairs whose first particle lies in [grain_bounds[b], grain_bounds[b + 1])
 // stay together, those in contact now (d < r_i + r_j) first, then the rest,

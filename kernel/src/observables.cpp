@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gouge/simulation.hpp"
+#include "neighbour.hpp"
 
 namespace gouge {
 
@@ -36,12 +37,7 @@ Eigen::Vector3d Simulation::momentum() const {
 }
 
 double Simulation::pair_overlap(std::size_t k) const {
-  const ParticleStore& p = particles_;
-  const auto i = static_cast<std::size_t>(pairs_.first[k]),
-             j = static_cast<std::size_t>(pairs_.second[k]);
-  const double dx = p.position_x[j] - p.position_x[i] + pairs_.shift_x[k];
-  const double dy = p.position_y[j] - p.position_y[i], dz = p.position_z[j] - p.position_z[i];
-  return pairs_.radius_sum[k] - std::sqrt(dx * dx + dy * dy + dz * dz);
+  return pairs_.radius_sum[k] - std::sqrt(detail::pair_distance_squared(pairs_, particles_, k));
 }
 
 std::span<const PairResult> Simulation::pair_results(const char* reader) const {

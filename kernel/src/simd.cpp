@@ -70,30 +70,30 @@ int force_kernel_width(ForceKernel kernel) {
 }
 
 namespace detail {
-PairPassFunction pair_pass_function(ForceKernel kernel) {
+namespace {
+// The implementation of one pass for the kernel: scalar, SSE4.2, AVX2 or AVX-512.
+template <class Function>
+Function for_kernel(ForceKernel kernel, Function scalar, Function sse4_2, Function avx2,
+                    Function avx512) {
   switch (kernel) {
     case ForceKernel::sse4_2:
-      return pair_pass_sse4_2;
+      return sse4_2;
     case ForceKernel::avx2:
-      return pair_pass_avx2;
+      return avx2;
     case ForceKernel::avx512:
-      return pair_pass_avx512;
+      return avx512;
     default:
-      return pair_pass_scalar;
+      return scalar;
   }
+}
+}  // namespace
+
+PairPassFunction pair_pass_function(ForceKernel kernel) {
+  return for_kernel(kernel, pair_pass_scalar, pair_pass_sse4_2, pair_pass_avx2, pair_pass_avx512);
 }
 
 WallPassFunction wall_pass_function(ForceKernel kernel) {
-  switch (kernel) {
-    case ForceKernel::sse4_2:
-      return wall_pass_sse4_2;
-    case ForceKernel::avx2:
-      return wall_pass_avx2;
-    case ForceKernel::avx512:
-      return wall_pass_avx512;
-    default:
-      return wall_pass_scalar;
-  }
+  return for_kernel(kernel, wall_pass_scalar, wall_pass_sse4_2, wall_pass_avx2, wall_pass_avx512);
 }
 }  // namespace detail
 

@@ -222,9 +222,11 @@ void Simulation::rebuild() {
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
     // Gather entries (2k + role) and sum targets are 32-bit.
-    if (pairs_.count >= (std::size_t{1} << 31) - pair_padding - 1)
+    constexpr std::size_t largest_pair_count = (std::size_t{1} << 31) - pair_padding - 1;
+    if (pairs_.count > largest_pair_count)
       throw std::runtime_error("the neighbour list holds " + std::to_string(pairs_.count) +
-                               " pairs; at most 2^31 - 1 are allowed");
+                               " pairs; at most " + std::to_string(largest_pair_count) +
+                               " are allowed");
     detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_);
     const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
     retired_dissipation_.normal += retired.normal;
@@ -317,16 +319,9 @@ void Simulation::pair_forces(bool advance_history, PairResults results) {
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   ParticleStore& p = particles_;
-  const detail::WallPassArguments wall_args{sums,
-                                            kinematics_.data(),
-                                            args.history_time_step,
-                                            advance_history,
-                                            settings_.track_energy,
-                                            settings_.time_step,
-                                            p.field(wall_energy_fields_[0]).data(),
-                                            p.field(wall_energy_fields_[1]).data(),
-                                            p.field(wall_energy_fields_[2]).data(),
-                                            p.field(wall_energy_fields_[3]).data()};
+  const detail::WallPassArguments wall_args{
+      &args, p.field(wall_energy_fields_[0]).data(), p.field(wall_energy_fields_[1]).data(),
+      p.field(wall_energy_fields_[2]).data(), p.field(wall_energy_fields_[3]).data()};
   std::array<detail::WallPassWall, max_walls> walls{};
   const std::size_t wall_count = walls_.size();
   for (std::size_t w = 0; w < wall_count; ++w) {

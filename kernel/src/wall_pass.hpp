@@ -10,7 +10,7 @@
 
 #include "gouge/pairs.hpp"
 #include "gouge/simd.hpp"
-#include "kinematics.hpp"
+#include "pair_pass.hpp"
 
 namespace gouge::detail {
 
@@ -27,12 +27,9 @@ struct WallPassWall {
 };
 
 struct WallPassArguments {
-  ParticleSum* sums;             // the pair pass's; a grain's own sum is sums[grain]
-  const Kinematics* kinematics;  // one record per particle, packed this step
-  double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
-  bool store_history;            // false: springs are read, not written
-  bool track_energy;
-  double time_step;  // s
+  // The step's pair-pass arguments: records, time steps, whether history is
+  // stored and energy tracked; a grain's own sum is pass->pairs->sums[grain].
+  const PairPassArguments* pass;
   // Per particle, with energy tracked: what all walls dissipated by normal and
   // by tangential damping, the work their forces took from the relative motion,
   // and the work moving walls did on the grain, J.

@@ -56,8 +56,10 @@ template <class Real, class Mask>
 }
 
 template <class Real>
-void wall_pass(const WallPassArguments& args, const WallPassWall& wall, std::size_t begin,
+void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::size_t begin,
                std::size_t end, std::size_t real_end) {
+  const PairPassArguments& args = *walls.pass;
+  ParticleSum* const sums = args.pairs->sums.data();
   using L = Lanes<Real>;
   using lane::all;
   using lane::select;
@@ -144,15 +146,15 @@ void wall_pass(const WallPassArguments& args, const WallPassWall& wall, std::siz
       for (std::size_t lane = 0; lane < valid; ++lane) {
         const auto q = static_cast<std::size_t>(particle[lane]);
         if (args.store_history) {
-          args.energy_normal[q] += normal_power[lane] * dt;
-          args.energy_tangential[q] += tangential_power[lane] * dt;
+          walls.energy_normal[q] += normal_power[lane] * dt;
+          walls.energy_tangential[q] += tangential_power[lane] * dt;
           const double sum_x = wall.last_force_x[q] + force_x[lane];
           const double sum_y = wall.last_force_y[q] + force_y[lane];
           const double sum_z = wall.last_force_z[q] + force_z[lane];
-          args.energy_contact_work[q] -=
+          walls.energy_contact_work[q] -=
               0.5 *
               (sum_x * velocity_x[lane] + sum_y * velocity_y[lane] + sum_z * velocity_z[lane]) * dt;
-          args.energy_work[q] +=
+          walls.energy_work[q] +=
               0.5 * (sum_x * wall.velocity_x + sum_y * wall.velocity_y + sum_z * wall.velocity_z) *
               dt;
         }
@@ -165,7 +167,7 @@ void wall_pass(const WallPassArguments& args, const WallPassWall& wall, std::siz
     // F and r' (n × F_t) onto the grain's own sum, after its pairs.
     const Real columns[6] = {out.force_x,          out.force_y,          out.force_z,
                              lever * out.torque_x, lever * out.torque_y, lever * out.torque_z};
-    L::add_to_own_sums(args.sums, particle, columns, valid);
+    L::add_to_own_sums(sums, particle, columns, valid);
   }
 }
 
