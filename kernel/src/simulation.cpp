@@ -281,8 +281,7 @@ void Simulation::step(PairResults results) {
   if (forces_due_) compute_forces();
   integrate_first_half();
   if (rebuild_due_ || walls_moved()) rebuild();
-  pair_forces(true, results);
-  gather_and_finish(true);
+  forces_and_gather(true, results);
   update_groups_after_forces(true);
   time_ += settings_.time_step;
   ++step_count_;
@@ -295,8 +294,7 @@ void Simulation::run(std::int64_t steps) {
 
 void Simulation::compute_forces() {
   if (rebuild_due_ || walls_moved()) rebuild();
-  pair_forces(false, PairResults::keep);
-  gather_and_finish(false);
+  forces_and_gather(false, PairResults::keep);
   update_groups_after_forces(false);
   forces_due_ = false;
   if (settings_.track_energy && !budget_started_) {
@@ -306,8 +304,9 @@ void Simulation::compute_forces() {
   }
 }
 
-void Simulation::pair_forces(bool advance_history, PairResults results) {
+void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto start = std::chrono::steady_clock::now();
+  const bool advance_history = advance;
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
   const detail::PairPassArguments args{&pairs_,
                                        kinematics_.data(),
@@ -348,24 +347,49 @@ void Simulation::pair_forces(bool advance_history, PairResults results) {
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
-  for_each_slice([&](std::size_t slice) {
-    for (std::size_t b = slices_[slice].block_begin; b < slices_[slice].block_end; ++b) {
+  // Each block: its pairs, each wall's force on its grains, then, while its
+  // sums are still in cache, its grains' gather when no other thread's block
+  // (nor a later one) adds to them.
+  for_each_slice([&](std::size_t index) {
+    const Slice& slice = slices_[index];
+    double gather_seconds = 0.0;
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
       const Slice& block = blocks_[b];
       zero(block.free_begin, block.free_end);
       zero(block.member_begin, block.member_end);
       zero(block.cross_begin, block.cross_end);
       pass(args, block.pair_begin, block.pair_end);
-      // Each wall's force on the block's grains, after their pairs'.
       for (std::size_t w = 0; w < wall_count; ++w) {
         const WallCandidates& candidates = wall_candidates_[w];
         wall_pass(wall_args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
                   candidates.block_real_end[b]);
       }
+      if (gathered_in_pass(b, slice)) {
+        const auto gather_start = std::chrono::steady_clock::now();
+        gather_grains(block.free_begin, block.free_end, advance);
+        gather_seconds += seconds_since(gather_start);
+      }
     }
+    slice_gather_seconds_[index] = gather_seconds;
   });
-  kinematics_current_ = false;  // the gather changes velocities next
+  const auto rest_start = std::chrono::steady_clock::now();
+  // The rest, once every block is done: grains with writers in other slices, and the members.
+  for_each_slice([&](std::size_t index) {
+    const Slice& slice = slices_[index];
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
+      if (!gathered_in_pass(b, slice))
+        gather_grains(blocks_[b].free_begin, blocks_[b].free_end, advance);
+    gather_members(slice.member_begin, slice.member_end);
+  });
+  kinematics_current_ = false;  // the gather changed velocities
   pair_results_current_ = results == PairResults::keep;
-  times_.force += seconds_since(start);
+  // The phase split: the slowest slice's gathering inside the pass counts as gather.
+  double gather_in_pass = 0.0;
+  for (double seconds : slice_gather_seconds_)
+    gather_in_pass = std::max(gather_in_pass, seconds);
+  const double rest = seconds_since(rest_start);
+  times_.force += seconds_since(start) - rest - gather_in_pass;
+  times_.gather += rest + gather_in_pass;
 }
 
 void Simulation::pack_kinematics() {

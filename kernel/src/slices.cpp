@@ -116,11 +116,26 @@ void Simulation::assign_slices() {
     return static_cast<std::uint32_t>(n + slot_particle.size() - 1);
   };
   for (std::size_t b = 0; b < count; ++b) {
+    blocks_[b].writers_begin = b;
+    blocks_[b].writers_end = b + 1;
+  }
+  // Block b writes to the block that owns `particle`, if that holds free grains.
+  const auto note_writer = [&](std::size_t particle, std::size_t b) {
+    if (particle >= free_count) return;
+    Slice& written = blocks_[owner[particle]];
+    written.writers_begin = std::min(written.writers_begin, b);
+    written.writers_end = std::max(written.writers_end, b + 1);
+  };
+  for (std::size_t b = 0; b < count; ++b) {
     Slice& block = blocks_[b];
     block.cross_begin = n + slot_particle.size();
     for (std::size_t k = block.pair_begin; k < std::min(block.pair_end, real_pairs); ++k) {
-      pairs_.first_sum[k] = target(static_cast<std::size_t>(pairs_.first[k]), b);
-      pairs_.second_sum[k] = target(static_cast<std::size_t>(pairs_.second[k]), b);
+      const auto i = static_cast<std::size_t>(pairs_.first[k]),
+                 j = static_cast<std::size_t>(pairs_.second[k]);
+      pairs_.first_sum[k] = target(i, b);
+      pairs_.second_sum[k] = target(j, b);
+      note_writer(i, b);
+      note_writer(j, b);
     }
     block.cross_end = n + slot_particle.size();
   }
@@ -160,6 +175,7 @@ void Simulation::assign_slices() {
     slice.cross_end = last.cross_end;
   }
   slice_largest_.assign(threads, 0.0);
+  slice_gather_seconds_.assign(threads, 0.0);
   assign_wall_candidates();
 }
 

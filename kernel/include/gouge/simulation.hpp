@@ -179,12 +179,18 @@ class Simulation {
   ContactEnergy<double> stored_energy() const;  // elastic energy in pair and wall contacts
   void pack_kinematics();
   void integrate_first_half();
-  void pair_forces(bool advance_history, PairResults results);
+  // The force pass (pairs, then walls, block by block) and the gather. A step
+  // (advance = true) advances the springs and ends with the second half-kick;
+  // a force evaluation (false) does neither.
+  void forces_and_gather(bool advance, PairResults results);
   // Whether a wall turned, appeared or moved more than half the skin along its
   // normal since the last build, so that its candidates may miss a grain.
   bool walls_moved() const;
   void assign_wall_candidates();
-  void gather_and_finish(bool finish_step);
+  // Gathers free grains [begin, end) (kernel/src/gather.cpp), with the second
+  // half-kick when the step finishes; members take only their forces.
+  void gather_grains(std::size_t begin, std::size_t end, bool finish_step);
+  void gather_members(std::size_t begin, std::size_t end);
   void update_groups_after_forces(bool finish_step);
   template <class Body>
   void run_in_arena(Body&& body);
@@ -238,7 +244,17 @@ class Simulation {
     std::size_t pair_begin = 0, pair_end = 0;
     std::size_t cross_begin = 0, cross_end = 0;  // its pairs' cross slots in PairList::sums
     std::size_t block_begin = 0, block_end = 0;  // a slice's blocks (a block: itself)
+    // A block's writers: the blocks whose pairs add to its free grains (their
+    // own sums and cross slots) are [writers_begin, writers_end).
+    std::size_t writers_begin = 0, writers_end = 0;
   };
+  // Whether block b's grains are gathered inside the force pass, by the thread
+  // of slice `slice`, right after b's own pairs: only if all of b's writers
+  // belong to that slice and come no later than b.
+  bool gathered_in_pass(std::size_t b, const Slice& slice) const {
+    return blocks_[b].writers_begin >= slice.block_begin && blocks_[b].writers_end <= b + 1;
+  }
+  std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
   std::vector<double> slice_largest_;
