@@ -186,30 +186,39 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
     }
   };
 
-  // Count, scan, fill: the result does not depend on how TBB splits the work.
-  std::vector<std::uint32_t> first_begin(n + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                        std::uint32_t count = 0;
-                        for_each_partner(i, [&](std::size_t, double) { ++count; });
-                        first_begin[i + 1] = count;
-                      }
-                    });
-  std::partial_sum(first_begin.begin(), first_begin.end(), first_begin.begin());
-  pairs.resize(first_begin[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                        std::size_t k = first_begin[i];
-                        for_each_partner(i, [&](std::size_t j, double shift) {
-                          pairs.first[k] = static_cast<std::int32_t>(i);
-                          pairs.second[k] = static_cast<std::int32_t>(j);
-                          pairs.shift_x[k] = shift;
-                          ++k;
-                        });
-                      }
-                    });
+  // One search per particle: each fixed chunk of particles lists its pairs in
+  // its own buffer, then the buffers are joined in chunk order, so the result
+  // does not depend on how TBB schedules the chunks (and the search, the
+  // rebuild's largest part, is not run twice to count and then fill).
+  constexpr std::size_t chunk_particles = 256;
+  struct ChunkPairs {
+    std::vector<std::int32_t> first, second;
+    std::vector<double> shift_x;
+  };
+  const std::size_t chunks = (n + chunk_particles - 1) / chunk_particles;
+  std::vector<ChunkPairs> found(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
+    ChunkPairs& mine = found[chunk];
+    const std::size_t end = std::min(n, (chunk + 1) * chunk_particles);
+    for (std::size_t i = chunk * chunk_particles; i < end; ++i) {
+      for_each_partner(i, [&](std::size_t j, double shift) {
+        mine.first.push_back(static_cast<std::int32_t>(i));
+        mine.second.push_back(static_cast<std::int32_t>(j));
+        mine.shift_x.push_back(shift);
+      });
+    }
+  });
+  std::vector<std::size_t> chunk_begin(chunks + 1, 0);
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    chunk_begin[chunk + 1] = chunk_begin[chunk] + found[chunk].first.size();
+  pairs.resize(chunk_begin[chunks]);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
+    const ChunkPairs& mine = found[chunk];
+    const auto at = static_cast<std::ptrdiff_t>(chunk_begin[chunk]);
+    std::copy(mine.first.begin(), mine.first.end(), pairs.first.begin() + at);
+    std::copy(mine.second.begin(), mine.second.end(), pairs.second.begin() + at);
+    std::copy(mine.shift_x.begin(), mine.shift_x.end(), pairs.shift_x.begin() + at);
+  });
   build_gather_lists(pairs, n);
 }
 
@@ -289,11 +298,63 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
                                pairs.contact_work[k], sign * pairs.last_force_x[k],
                                sign * pairs.last_force_y[k], sign * pairs.last_force_z[k]});
   }
-  std::sort(history.entries.begin(), history.entries.end(), [](const auto& l, const auto& r) {
+  const auto by_key = [](const SavedHistory::Entry& l, const SavedHistory::Entry& r) {
     return l.low_id != r.low_id ? l.low_id < r.low_id : l.high_id < r.high_id;
-  });
+  };
+  if (history.entries.empty()) return history;
+  std::int64_t lowest = history.entries.front().low_id, highest = lowest;
+  for (const auto& entry : history.entries) {
+    lowest = std::min(lowest, entry.low_id);
+    highest = std::max(highest, entry.low_id);
+  }
+  // Ids dense enough (the usual case: ids are given in order, and breakage
+  // appends): a counting sort by low id, then each low id's few entries by
+  // high id, the same order as one sort by key and a table for the lookup.
+  const auto span = static_cast<std::uint64_t>(highest) - static_cast<std::uint64_t>(lowest) + 1;
+  if (span > 4 * history.entries.size() + 1024) {
+    std::sort(history.entries.begin(), history.entries.end(), by_key);
+    return history;
+  }
+  history.first_low_id = lowest;
+  std::vector<std::uint32_t>& begin = history.low_begin;
+  begin.assign(span + 1, 0);
+  for (const auto& entry : history.entries)
+    ++begin[static_cast<std::size_t>(entry.low_id - lowest) + 1];
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  std::vector<SavedHistory::Entry> sorted(history.entries.size());
+  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (const auto& entry : history.entries)
+    sorted[fill[static_cast<std::size_t>(entry.low_id - lowest)]++] = entry;
+  for (std::size_t l = 0; l < span; ++l)
+    std::sort(sorted.begin() + begin[l], sorted.begin() + begin[l + 1], by_key);
+  history.entries = std::move(sorted);
   return history;
 }
+
+namespace {
+
+// The saved entry of pair (low, high), or null.
+const SavedHistory::Entry* find_entry(const SavedHistory& history, std::int64_t low,
+                                      std::int64_t high) {
+  const auto& entries = history.entries;
+  if (!history.low_begin.empty()) {
+    const auto l =
+        static_cast<std::uint64_t>(low) - static_cast<std::uint64_t>(history.first_low_id);
+    if (low < history.first_low_id || l + 1 >= history.low_begin.size()) return nullptr;
+    for (std::uint32_t e = history.low_begin[l]; e < history.low_begin[l + 1]; ++e)
+      if (entries[e].high_id == high) return &entries[e];
+    return nullptr;
+  }
+  const auto found = std::lower_bound(
+      entries.begin(), entries.end(), std::pair{low, high},
+      [](const SavedHistory::Entry& e, const std::pair<std::int64_t, std::int64_t>& key) {
+        return e.low_id != key.first ? e.low_id < key.first : e.high_id < key.second;
+      });
+  if (found == entries.end() || found->low_id != low || found->high_id != high) return nullptr;
+  return &*found;
+}
+
+}  // namespace
 
 Dissipation restore_history(const SavedHistory& history, PairList& pairs,
                             const ParticleStore& particles) {
@@ -309,14 +370,9 @@ Dissipation restore_history(const SavedHistory& history, PairList& pairs,
           const std::int64_t a = particles.id[static_cast<std::size_t>(pairs.first[k])];
           const std::int64_t b = particles.id[static_cast<std::size_t>(pairs.second[k])];
           const std::int64_t low = std::min(a, b), high = std::max(a, b);
-          const auto found = std::lower_bound(
-              history.entries.begin(), history.entries.end(), std::pair{low, high},
-              [](const SavedHistory::Entry& e, const std::pair<std::int64_t, std::int64_t>& key) {
-                return e.low_id != key.first ? e.low_id < key.first : e.high_id < key.second;
-              });
-          if (found == history.entries.end() || found->low_id != low || found->high_id != high)
-            continue;
-          matched[static_cast<std::size_t>(found - history.entries.begin())] = 1;
+          const SavedHistory::Entry* found = find_entry(history, low, high);
+          if (found == nullptr) continue;
+          matched[static_cast<std::size_t>(found - history.entries.data())] = 1;
           const double sign = a < b ? 1.0 : -1.0;
           pairs.spring_x[k] = sign * found->x;
           pairs.spring_y[k] = sign * found->y;

@@ -86,6 +86,11 @@ struct SavedHistory {
     double force_x, force_y, force_z;  // N, last force on the low-id particle (energy tracking)
   };
   std::vector<Entry> entries;  // sorted by (low_id, high_id)
+  // Where each low id's entries begin, when the ids are dense enough for a
+  // table (entries of low id l: [low_begin[l − first_low_id], low_begin[… + 1]));
+  // empty otherwise, and then restore_history searches the sorted entries.
+  std::int64_t first_low_id = 0;
+  std::vector<std::uint32_t> low_begin;
 };
 struct Dissipation {
   double normal = 0.0, tangential = 0.0, work = 0.0;  // J (see PairList)

@@ -26,9 +26,11 @@ namespace gouge::test {
 // the top plate holds 22 N (10 MPa over its quarter) as a force-driven rigid
 // body. The skin is 1 µm, so the list is rebuilt every few tens of steps.
 // wall_friction > 0 makes the side walls frictional (wall springs in play);
-// track_energy turns on the energy budget.
+// track_energy turns on the energy budget; the particles' ids are the file's
+// times id_stride.
 inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_friction = 0.0,
-                                                   bool track_energy = false) {
+                                                   bool track_energy = false,
+                                                   std::int64_t id_stride = 1) {
   constexpr double cut = 2.75e-3, width = 0.8e-3, plate_diameter = 150e-6;  // m
   MaterialTable materials;
   const int grain = materials.add({"grain", youngs, poisson, density});
@@ -70,6 +72,7 @@ inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_fric
     std::string kind;
     double x = 0.0, y = 0.0, z = 0.0, diameter = 0.0;
     if (!(fields >> id >> kind >> x >> y >> z >> diameter)) continue;
+    id *= id_stride;
     const double r = 0.5 * diameter;
     ParticleSpec spec{{x, y, z}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, grain, -1, id};
     if (kind == "grain") {
