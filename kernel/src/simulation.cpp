@@ -347,9 +347,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
-  // Each block: its pairs, each wall's force on its grains, then, while its
-  // sums are still in cache, its grains' gather when no other thread's block
-  // (nor a later one) adds to them.
+  // Each block: its pairs, each wall's force on its grains, then, while their
+  // sums are still in cache, the gather of its grains but the late ones
+  // (those another thread's block, or a later one, adds to).
   for_each_slice([&](std::size_t index) {
     const Slice& slice = slices_[index];
     double gather_seconds = 0.0;
@@ -364,22 +364,24 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
         wall_pass(wall_args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
                   candidates.block_real_end[b]);
       }
-      if (gathered_in_pass(b, slice)) {
-        const auto gather_start = std::chrono::steady_clock::now();
-        gather_grains(block.free_begin, block.free_end, advance);
-        gather_seconds += seconds_since(gather_start);
+      const auto gather_start = std::chrono::steady_clock::now();
+      std::size_t q = block.free_begin;  // the block's grains but its late ones
+      for (std::size_t late = late_begin_[b]; late < late_begin_[b + 1]; ++late) {
+        gather_grains(q, late_grains_[late], advance);
+        q = late_grains_[late] + std::size_t{1};
       }
+      gather_grains(q, block.free_end, advance);
+      gather_seconds += seconds_since(gather_start);
     }
     slice_gather_seconds_[index] = gather_seconds;
   });
   const auto rest_start = std::chrono::steady_clock::now();
-  // The rest, once every block is done: grains with writers in other slices, and the members.
+  // The rest, once every block is done: the late grains, shared out evenly, and the members.
   for_each_slice([&](std::size_t index) {
-    const Slice& slice = slices_[index];
-    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
-      if (!gathered_in_pass(b, slice))
-        gather_grains(blocks_[b].free_begin, blocks_[b].free_end, advance);
-    gather_members(slice.member_begin, slice.member_end);
+    const std::size_t late = late_grains_.size(), threads = slices_.size();
+    for (std::size_t l = late * index / threads; l < late * (index + 1) / threads; ++l)
+      gather_grains(late_grains_[l], late_grains_[l] + std::size_t{1}, advance);
+    gather_members(slices_[index].member_begin, slices_[index].member_end);
   });
   kinematics_current_ = false;  // the gather changed velocities
   pair_results_current_ = results == PairResults::keep;

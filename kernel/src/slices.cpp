@@ -115,29 +115,16 @@ void Simulation::assign_slices() {
     slot_particle.push_back(static_cast<std::uint32_t>(particle));
     return static_cast<std::uint32_t>(n + slot_particle.size() - 1);
   };
-  for (std::size_t b = 0; b < count; ++b) {
-    blocks_[b].writers_begin = b;
-    blocks_[b].writers_end = b + 1;
-  }
-  // Block b writes to the block that owns `particle`, if that holds free grains.
-  const auto note_writer = [&](std::size_t particle, std::size_t b) {
-    if (particle >= free_count) return;
-    Slice& written = blocks_[owner[particle]];
-    written.writers_begin = std::min(written.writers_begin, b);
-    written.writers_end = std::max(written.writers_end, b + 1);
-  };
+  std::vector<std::uint32_t> slot_block;  // the block that writes each cross slot
   for (std::size_t b = 0; b < count; ++b) {
     Slice& block = blocks_[b];
     block.cross_begin = n + slot_particle.size();
     for (std::size_t k = block.pair_begin; k < std::min(block.pair_end, real_pairs); ++k) {
-      const auto i = static_cast<std::size_t>(pairs_.first[k]),
-                 j = static_cast<std::size_t>(pairs_.second[k]);
-      pairs_.first_sum[k] = target(i, b);
-      pairs_.second_sum[k] = target(j, b);
-      note_writer(i, b);
-      note_writer(j, b);
+      pairs_.first_sum[k] = target(static_cast<std::size_t>(pairs_.first[k]), b);
+      pairs_.second_sum[k] = target(static_cast<std::size_t>(pairs_.second[k]), b);
     }
     block.cross_end = n + slot_particle.size();
+    slot_block.resize(slot_particle.size(), static_cast<std::uint32_t>(b));
   }
   const auto sink = static_cast<std::uint32_t>(n + slot_particle.size());
   for (std::size_t k = real_pairs; k < padded; ++k)
@@ -176,6 +163,25 @@ void Simulation::assign_slices() {
   }
   slice_largest_.assign(threads, 0.0);
   slice_gather_seconds_.assign(threads, 0.0);
+
+  // The late grains: those with a cross slot written by a block outside
+  // [their thread's first block, their own block].
+  late_grains_.clear();
+  late_begin_.assign(count + 1, 0);
+  for (const Slice& slice : slices_) {
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
+      for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q) {
+        for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
+          const std::size_t writer = slot_block[pairs_.cross_sums[m] - n];
+          if (writer < slice.block_begin || writer > b) {
+            late_grains_.push_back(static_cast<std::uint32_t>(q));
+            break;
+          }
+        }
+      }
+      late_begin_[b + 1] = late_grains_.size();
+    }
+  }
   assign_wall_candidates();
 }
 

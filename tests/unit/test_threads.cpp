@@ -1,5 +1,5 @@
 // Determinism (DESIGN §3): the same set-up gives bitwise-identical states for
-// any thread count. One thread against two, compared by particle id with
+// any thread count. One thread against two (and three), compared by particle id with
 // memcmp on positions, velocities and spins (no tolerance), on
 //  - ~1900 grains cut from the shear8k packing (a random dense packing at
 //    10 MPa, diameters 90–150 µm), sheared at 1 m/s between corrugated plates
@@ -47,17 +47,25 @@ TEST(Threads, OneAndTwoThreadsBitwiseEqualOnShearedPacking) {
   expect_bitwise_equal(*one, *two);
 }
 
-TEST(Threads, OneAndTwoThreadsBitwiseEqualOnShear8k) {
+// Three threads as well: their runs of blocks (16 blocks, so 5, 5 and 6) cut
+// the packing elsewhere, so other grains are gathered after the force pass
+// rather than inside it (Simulation::late_grains_).
+TEST(Threads, OneTwoAndThreeThreadsBitwiseEqualOnShear8k) {
   bench::Shear8kOptions options;
   options.threads = 1;
   auto one = bench::make_shear8k(options);
   options.threads = 2;
   auto two = bench::make_shear8k(options);
+  options.threads = 3;
+  auto three = bench::make_shear8k(options);
   ASSERT_EQ(two->threads(), 2);
+  ASSERT_EQ(three->threads(), 3);
   one->run(300);
   two->run(300);
+  three->run(300);
   EXPECT_GT(one->contact_count(), 20000);
   expect_bitwise_equal(*one, *two);
+  expect_bitwise_equal(*one, *three);
 }
 
 }  // namespace

@@ -244,16 +244,13 @@ class Simulation {
     std::size_t pair_begin = 0, pair_end = 0;
     std::size_t cross_begin = 0, cross_end = 0;  // its pairs' cross slots in PairList::sums
     std::size_t block_begin = 0, block_end = 0;  // a slice's blocks (a block: itself)
-    // A block's writers: the blocks whose pairs add to its free grains (their
-    // own sums and cross slots) are [writers_begin, writers_end).
-    std::size_t writers_begin = 0, writers_end = 0;
   };
-  // Whether block b's grains are gathered inside the force pass, by the thread
-  // of slice `slice`, right after b's own pairs: only if all of b's writers
-  // belong to that slice and come no later than b.
-  bool gathered_in_pass(std::size_t b, const Slice& slice) const {
-    return blocks_[b].writers_begin >= slice.block_begin && blocks_[b].writers_end <= b + 1;
-  }
+  // The free grains that a block of another thread's run, or a later block of
+  // their own thread's, adds to: gathered after the whole force pass, every
+  // other grain inside it right after its block (Simulation::forces_and_gather).
+  // Block b's, in index order: late_grains_[late_begin_[b], late_begin_[b + 1]).
+  std::vector<std::uint32_t> late_grains_;
+  std::vector<std::size_t> late_begin_;
   std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
