@@ -376,13 +376,13 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     slice_gather_seconds_[index] = gather_seconds;
   });
   const auto rest_start = std::chrono::steady_clock::now();
-  // The rest, once every block is done: the late grains, shared out evenly, and the members.
-  for_each_slice([&](std::size_t index) {
-    const std::size_t late = late_grains_.size(), threads = slices_.size();
-    for (std::size_t l = late * index / threads; l < late * (index + 1) / threads; ++l)
-      gather_grains(late_grains_[l], late_grains_[l] + std::size_t{1}, advance);
-    gather_members(slices_[index].member_begin, slices_[index].member_end);
-  });
+  // The rest, once every block is done: the late grains and the members, on
+  // this thread alone. It is little work (on shear8k at two threads 158 grains
+  // and 730 plate spheres), and shared out it took longer than alone, the other
+  // thread's share of sums coming from this one's cache.
+  for (const std::uint32_t q : late_grains_)
+    gather_grains(q, q + std::size_t{1}, advance);
+  gather_members(std::min(free_count_, particles_.size()), particles_.size());
   kinematics_current_ = false;  // the gather changed velocities
   pair_results_current_ = results == PairResults::keep;
   // The phase split: the slowest slice's gathering inside the pass counts as gather.
