@@ -16,7 +16,10 @@ namespace {
 // Free grains per block, at least: blocks are a power of two in number, so
 // that 1, 2, 4, … threads get equal shares. Smaller blocks mean more pairs
 // across blocks, whose j (or i) contribution takes the cross-slot detour.
-constexpr std::size_t grains_per_block = 256;
+// Since the gather runs inside the force pass, 512 beats 256 (gouge-bench
+// shear8k, fastest of 7 interleaved: 40.5 -> 38.4 ns per grain-step at one
+// thread, two unchanged; 1024 no better).
+constexpr std::size_t grains_per_block = 512;
 constexpr std::size_t largest_block_count = 64;
 
 std::size_t block_count(std::size_t free_grains) {
