@@ -43,11 +43,12 @@ inline void sum_and_store(const PairList& pairs, ParticleStore& p, std::size_t q
 void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step) {
   const double half_step = 0.5 * settings_.time_step;
   ParticleStore& p = particles_;
+  const detail::Kinematics* records = kinematics_.data();  // this pass's: half-step velocities
   for (std::size_t q = begin; q < end; ++q) {
     double force[3], torque[3];
     sum_and_store(pairs_, p, q, force, torque);
     if (finish_step)
-      detail::store_velocities(p, q, detail::half_kick(p, q, half_step, force, torque));
+      detail::store_velocities(p, q, detail::half_kick(records[q], half_step, force, torque));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "gouge/particles.hpp"
+#include "kinematics.hpp"
 
 namespace gouge::detail {
 
@@ -24,6 +25,18 @@ inline Velocities half_kick(const ParticleStore& p, std::size_t q, double half_s
           p.angular_velocity_x[q] + half_step * torque[0] * inverse_inertia,
           p.angular_velocity_y[q] + half_step * torque[1] * inverse_inertia,
           p.angular_velocity_z[q] + half_step * torque[2] * inverse_inertia};
+}
+
+// The second half-kick, from a grain's record: its half-step velocities
+// (kinematics.hpp), and its inverse mass and inertia.
+inline Velocities half_kick(const Kinematics& k, double half_step, const double force[3],
+                            const double torque[3]) {
+  return {k.velocity_x + half_step * force[0] * k.inverse_mass,
+          k.velocity_y + half_step * force[1] * k.inverse_mass,
+          k.velocity_z + half_step * force[2] * k.inverse_mass,
+          k.spin_x + half_step * torque[0] * k.inverse_inertia,
+          k.spin_y + half_step * torque[1] * k.inverse_inertia,
+          k.spin_z + half_step * torque[2] * k.inverse_inertia};
 }
 
 inline void store_velocities(ParticleStore& p, std::size_t q, const Velocities& v) {

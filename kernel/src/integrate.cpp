@@ -29,7 +29,7 @@ void Simulation::integrate_first_half() {
     group.displacement += dt * group.velocity;
   }
 
-  // Free grains: v += ½ dt F/m, ω += ½ dt τ/I, x += dt v. Rigid members
+  // Free grains: v += ½ dt F/m, ω += ½ dt τ/I (into the records), x += dt v. Rigid members
   // take their group's velocity. Each slice also packs the pair pass's records
   // (kernel/src/kinematics.hpp) while the values are in registers, and finds its
   // largest squared displacement since the last build (max is exact, so the
@@ -56,12 +56,13 @@ void Simulation::integrate_first_half() {
       const double z = p.position_z[q] + dt * vz;
       const double radius = p.radius[q];
       moved(q, x, y, z);
-      detail::store_velocities(p, q, kicked);
       p.position_x[q] = x;
       p.position_y[q] = y;
       p.position_z[q] = z;
-      records[q] = detail::Kinematics{x,  y,   z,         radius,    vx,        vy,
-                                      vz, 0.0, kicked.wx, kicked.wy, kicked.wz, 0.0};
+      // The half-step velocities go to the record only (kinematics.hpp).
+      records[q] = detail::Kinematics{x,         y,         z,         radius,
+                                      vx,        vy,        vz,        p.inverse_mass[q],
+                                      kicked.wx, kicked.wy, kicked.wz, p.inverse_inertia[q]};
     }
     for (std::size_t q = slice.member_begin; q < slice.member_end; ++q) {
       const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;
@@ -76,8 +77,9 @@ void Simulation::integrate_first_half() {
       p.position_x[q] = x;
       p.position_y[q] = y;
       p.position_z[q] = z;
-      records[q] =
-          detail::Kinematics{x, y, z, radius, v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, 0.0, 0.0};
+      records[q] = detail::Kinematics{x,     y,     z,     radius,
+                                      v.x(), v.y(), v.z(), p.inverse_mass[q],
+                                      0.0,   0.0,   0.0,   p.inverse_inertia[q]};
     }
     slice_largest_[index] = largest;
   });

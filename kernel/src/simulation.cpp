@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "gouge/coefficients.hpp"
+#include "half_kick.hpp"
 #include "kinematics.hpp"
 #include "neighbour.hpp"
 #include "pair_pass.hpp"
@@ -208,6 +209,16 @@ void Simulation::invalidate() {
 
 void Simulation::rebuild() {
   const auto start = std::chrono::steady_clock::now();
+  if (kinematics_current_) {
+    // Between the two half-kicks: the free grains' half-step velocities are
+    // in the records only (kinematics.hpp), and the store is about to be
+    // reordered and the records packed again from it.
+    for (std::size_t q = 0; q < std::min(free_count_, kinematics_.size()); ++q) {
+      const detail::Kinematics& k = kinematics_[q];
+      detail::store_velocities(
+          particles_, q, {k.velocity_x, k.velocity_y, k.velocity_z, k.spin_x, k.spin_y, k.spin_z});
+    }
+  }
   run_in_arena([&] {
     detail::require_unique_ids(particles_);
     const detail::SavedHistory history = detail::save_history(pairs_, particles_);
@@ -405,9 +416,9 @@ void Simulation::pack_kinematics() {
                             detail::Kinematics{p.position_x[q],         p.position_y[q],
                                                p.position_z[q],         p.radius[q],
                                                p.velocity_x[q],         p.velocity_y[q],
-                                               p.velocity_z[q],         0.0,
+                                               p.velocity_z[q],         p.inverse_mass[q],
                                                p.angular_velocity_x[q], p.angular_velocity_y[q],
-                                               p.angular_velocity_z[q], 0.0};
+                                               p.angular_velocity_z[q], p.inverse_inertia[q]};
                       }
                     });
 }
