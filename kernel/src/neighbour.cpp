@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -280,6 +281,15 @@ void build_gather_lists(PairList& pairs, std::size_t n) {
         static_cast<std::uint32_t>(2 * k + 1);
 }
 
+namespace {
+
+// The order of the saved entries: by low id, then high id.
+std::pair<std::int64_t, std::int64_t> history_key(const SavedHistory::Entry& entry) {
+  return {entry.low_id, entry.high_id};
+}
+
+}  // namespace
+
 SavedHistory save_history(const PairList& pairs, const ParticleStore& particles) {
   SavedHistory history;
   for (std::size_t k = 0; k < pairs.count; ++k) {
@@ -299,7 +309,7 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
                                sign * pairs.last_force_y[k], sign * pairs.last_force_z[k]});
   }
   const auto by_key = [](const SavedHistory::Entry& l, const SavedHistory::Entry& r) {
-    return l.low_id != r.low_id ? l.low_id < r.low_id : l.high_id < r.high_id;
+    return history_key(l) < history_key(r);
   };
   if (history.entries.empty()) return history;
   std::int64_t lowest = history.entries.front().low_id, highest = lowest;
@@ -348,7 +358,7 @@ const SavedHistory::Entry* find_entry(const SavedHistory& history, std::int64_t 
   const auto found = std::lower_bound(
       entries.begin(), entries.end(), std::pair{low, high},
       [](const SavedHistory::Entry& e, const std::pair<std::int64_t, std::int64_t>& key) {
-        return e.low_id != key.first ? e.low_id < key.first : e.high_id < key.second;
+        return history_key(e) < key;
       });
   if (found == entries.end() || found->low_id != low || found->high_id != high) return nullptr;
   return &*found;

@@ -121,13 +121,19 @@ template <class Real, class Arch>
   columns[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-// The twelve columns (x, y, z, r, vx, vy, vz, -, ωx, ωy, ωz, -) of four records.
+// Quarter `quarter` (0: x, y, z, r; 1: vx, vy, vz, 1/m; 2: ωx, ωy, ωz, 1/I) of
+// the record of particle index[lane].
+[[gnu::always_inline]] inline __m256d record_quarter(const Kinematics* records,
+                                                     const std::int32_t* index, int lane,
+                                                     int quarter) {
+  return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
+}
+
+// The twelve columns (x, y, z, r, vx, vy, vz, 1/m, ωx, ωy, ωz, 1/I) of four records.
 [[gnu::always_inline]] inline void load_four_records(const Kinematics* records,
                                                      const std::int32_t* index, __m256d* columns) {
   for (int quarter = 0; quarter < 3; ++quarter) {
-    const auto row = [&](int lane) {
-      return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
-    };
+    const auto row = [&](int lane) { return record_quarter(records, index, lane, quarter); };
     transpose4(row(0), row(1), row(2), row(3), columns + 4 * quarter);
   }
 }
@@ -152,11 +158,9 @@ template <class Real>
 [[gnu::always_inline]] inline void load_eight_quarters(const Kinematics* records,
                                                        const std::int32_t* index, int quarter,
                                                        __m512d* columns) {
-  const auto row = [&](int lane) {
-    return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
-  };
   const auto rows = [&](int low, int high) {
-    return _mm512_insertf64x4(_mm512_castpd256_pd512(row(low)), row(high), 1);
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(record_quarter(records, index, low, quarter)),
+                              record_quarter(records, index, high, quarter), 1);
   };
   const __m512d r02 = rows(0, 2), r13 = rows(1, 3), r46 = rows(4, 6), r57 = rows(5, 7);
   // Fields a, c (unpacklo) and b, d (unpackhi) of lanes (0, 1 | 2, 3) and (4, 5 | 6, 7).

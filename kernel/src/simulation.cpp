@@ -317,12 +317,11 @@ void Simulation::compute_forces() {
 
 void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto start = std::chrono::steady_clock::now();
-  const bool advance_history = advance;
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
   const detail::PairPassArguments args{&pairs_,
                                        kinematics_.data(),
-                                       advance_history ? settings_.time_step : 0.0,
-                                       advance_history,
+                                       advance ? settings_.time_step : 0.0,
+                                       advance,
                                        settings_.track_energy,
                                        settings_.time_step,
                                        results == PairResults::keep};

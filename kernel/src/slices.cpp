@@ -169,19 +169,19 @@ void Simulation::assign_slices() {
 
   // The late grains: those with a cross slot written by a block outside
   // [their thread's first block, their own block].
+  const auto late = [&](std::size_t q, std::size_t b, const Slice& slice) {
+    for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
+      const std::size_t writer = slot_block[pairs_.cross_sums[m] - n];
+      if (writer < slice.block_begin || writer > b) return true;
+    }
+    return false;
+  };
   late_grains_.clear();
   late_begin_.assign(count + 1, 0);
   for (const Slice& slice : slices_) {
     for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
-      for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q) {
-        for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
-          const std::size_t writer = slot_block[pairs_.cross_sums[m] - n];
-          if (writer < slice.block_begin || writer > b) {
-            late_grains_.push_back(static_cast<std::uint32_t>(q));
-            break;
-          }
-        }
-      }
+      for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q)
+        if (late(q, b, slice)) late_grains_.push_back(static_cast<std::uint32_t>(q));
       late_begin_[b + 1] = late_grains_.size();
     }
   }
