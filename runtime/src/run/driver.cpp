@@ -211,6 +211,10 @@ void Run::enter(Phase phase) {
   state_.phase = phase;
   state_.phase_start_step = step;
   const bool new_law = phase_materials_differ(config_, previous, phase);
+  // The new law holds another elastic energy in the same overlaps and springs
+  // (U = 2/5 k_n δ² + ½ k_t |ξ|², k ∝ E*): a change from outside the contact
+  // law, which the energy budget would otherwise take for friction.
+  const double elastic_before = new_law ? simulation_->elastic_energy() : 0.0;
   if (new_law) {
     // A new modulus or friction means new law coefficients: carry the state
     // over into a simulation built with the phase's materials. The contact
@@ -229,6 +233,7 @@ void Run::enter(Phase phase) {
   if (new_law) {
     follow_top_plate(*simulation_);
     simulation_->compute_forces();
+    simulation_->rebase_elastic_energy(simulation_->elastic_energy() - elastic_before);
   }
   if (phase == Phase::shearing) {
     state_.shear_start_step = step;

@@ -1,0 +1,48 @@
+// Friction dissipates: in the energy budget its total never falls. The budget
+// finds it as the remainder of the contacts' work (Simulation::energy_budget),
+// so anything else that changes the stored elastic energy shows as friction
+// unless it is rebased. Compacting with a softer modulus than shearing is one
+// such change: at compaction → settling the run rebuilds the simulation with
+// material.youngs_modulus (Run::enter), and the same overlaps and springs then
+// hold E*_new / E*_old times the energy (here 65/20). Without the rebase the
+// friction total falls by about twice the elastic energy at that row.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "run_case.hpp"
+
+namespace gouge::test {
+namespace {
+
+TEST(PhaseEnergy, FrictionNeverFallsWhenTheModulusChangesAfterCompaction) {
+  const auto directory = fresh_directory("gouge-phase-energy");
+  std::vector<std::string> arguments = small_run(directory, 1000, 2);
+  arguments.insert(arguments.begin() + 1, {"--set", "loading.compaction_youngs_modulus=20 GPa"});
+  const CommandResult result =
+      run_child(gouge_executable, arguments, ChildLogs::combined(directory.string() + ".log"));
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+
+  const output::RunFile file = output::RunFile::open(directory, output::Access::read_only);
+  const std::vector<double> phase = file.read_series("phase");
+  const std::vector<double> friction = file.read_series("friction_dissipation");
+  const std::vector<double> elastic = file.read_series("elastic_energy");
+  ASSERT_EQ(phase.size(), friction.size());
+  const auto settling = std::find(phase.begin(), phase.end(), 1.0);
+  ASSERT_NE(settling, phase.end()) << "no settling rows: the modulus never changed";
+  ASSERT_NE(settling, phase.begin());
+  // Velocity Verlet's own error moves the remainder by about 1e-9 J here; the
+  // missing rebase moved it by -2e-4 J, against a tolerance of a percent of
+  // the largest stored energy (a few 1e-6 J).
+  const double tolerance = 0.01 * *std::max_element(elastic.begin(), elastic.end());
+  ASSERT_GT(tolerance, 0.0);
+  for (std::size_t row = 1; row < friction.size(); ++row) {
+    EXPECT_GE(friction[row] - friction[row - 1], -tolerance)
+        << "row " << row << ", phase " << phase[row - 1] << " -> " << phase[row];
+  }
+  EXPECT_GT(friction.back(), 0.0);
+}
+
+}  // namespace
+}  // namespace gouge::test
