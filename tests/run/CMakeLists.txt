@@ -11,7 +11,7 @@ target_include_directories(gouge-run-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/u
 gouge_warnings(gouge-run-tests)
 
 add_executable(gouge-run-integration test_resume.cpp test_errors.cpp test_physics.cpp
-  test_breakage_run.cpp test_breakage_physics.cpp test_observers.cpp test_phase_energy.cpp)
+  test_breakage_run.cpp test_breakage_physics.cpp test_observers.cpp test_phase_changes.cpp)
 target_link_libraries(gouge-run-integration PRIVATE GTest::gtest_main gouge_run)
 target_include_directories(gouge-run-integration PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(gouge-run-integration PRIVATE

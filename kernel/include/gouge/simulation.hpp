@@ -66,6 +66,14 @@ struct PhaseTimes {
   double integrate = 0.0, neighbour = 0.0, force = 0.0, gather = 0.0;
   std::int64_t rebuilds = 0;
   double total() const { return integrate + neighbour + force + gather; }
+  PhaseTimes& operator+=(const PhaseTimes& other) {
+    integrate += other.integrate;
+    neighbour += other.neighbour;
+    force += other.force;
+    gather += other.gather;
+    rebuilds += other.rebuilds;
+    return *this;
+  }
 };
 
 // One planar wall's contact with a free grain (δ > 0), from Simulation::wall_contacts:

@@ -103,6 +103,7 @@ class Run {
   SnapshotStress stress_;
   Fragmentation fragmentation_{config_};
   double output_seconds_ = 0.0, kernel_seconds_ = 0.0, breakage_seconds_ = 0.0;
+  PhaseTimes earlier_phase_times_;  // of the simulations this session replaced (Run::enter)
   std::int64_t session_steps_ = 0;
   Clock::time_point last_flush_ = Clock::now();
   std::optional<Progress> progress_;
@@ -222,6 +223,7 @@ void Run::enter(Phase phase) {
     KernelState kernel = simulation_->save_state();
     kernel.rebuild_due = true;
     kernel.forces_due = true;
+    earlier_phase_times_ += simulation_->phase_times();
     simulation_ = make_simulation(config_, phase, threads_);
     simulation_->restore_state(kernel);
   }
@@ -381,7 +383,7 @@ int Run::execute() {
   const std::filesystem::path checkpoint = checkpoint_path(request_.directory);
   if (request_.resume && std::filesystem::exists(checkpoint)) {
     if (!resume(read_run_checkpoint(checkpoint))) {
-      print_summary(log_, request_.directory, config_, *simulation_, RunTimes{});
+      print_summary(log_, request_.directory, config_, RunTimes{});
       return 0;
     }
   } else {
@@ -466,9 +468,11 @@ int Run::execute() {
     return failure_code_;
   }
   file_->close();
-  print_summary(
-      log_, request_.directory, config_, *simulation_,
-      RunTimes{kernel_seconds_, output_seconds_, breakage_seconds_, session_steps_, grains});
+  PhaseTimes phases = earlier_phase_times_;
+  phases += simulation_->phase_times();
+  print_summary(log_, request_.directory, config_,
+                RunTimes{kernel_seconds_, output_seconds_, breakage_seconds_, session_steps_,
+                         grains, phases});
   return 0;
 }
 

@@ -75,8 +75,7 @@ ShearSummary summarise_shear(const std::vector<double>& phase, const std::vector
 }
 
 void print_summary(std::FILE* log, const std::filesystem::path& directory,
-                   const config::Config& config, const Simulation& simulation,
-                   const RunTimes& times) {
+                   const config::Config& config, const RunTimes& times) {
   const output::RunFile file = output::RunFile::open(directory, output::Access::read_only);
   const ShearSummary s =
       summarise_shear(file.read_series("phase"), file.read_series("friction"),
@@ -110,7 +109,7 @@ void print_summary(std::FILE* log, const std::filesystem::path& directory,
         times.kernel_seconds > 0.0 ? 100.0 * times.breakage_seconds / times.kernel_seconds : 0.0);
   }
   if (times.steps > 0 && times.grains > 0) {
-    const PhaseTimes& t = simulation.phase_times();
+    const PhaseTimes& t = times.phases;
     const double per = 1e9 / (static_cast<double>(times.steps) * static_cast<double>(times.grains));
     fmt::print(
         log,

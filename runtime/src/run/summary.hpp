@@ -19,6 +19,7 @@ struct RunTimes {
   double breakage_seconds = 0.0;  // wall time in breakage passes
   std::int64_t steps = 0;         // steps taken in this session
   std::int64_t grains = 0;
+  PhaseTimes phases;  // the kernel's split of this session, over every Simulation it built
 };
 
 // The steady-state figures of a finished run's series.
@@ -42,7 +43,6 @@ ShearSummary summarise_shear(const std::vector<double>& phase, const std::vector
                              const std::vector<double>& normal_stress);
 
 void print_summary(std::FILE* log, const std::filesystem::path& directory,
-                   const config::Config& config, const Simulation& simulation,
-                   const RunTimes& times);
+                   const config::Config& config, const RunTimes& times);
 
 }  // namespace gouge::run

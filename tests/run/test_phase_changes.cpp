@@ -1,3 +1,6 @@
+// What a run carries across its phase changes, at which it may rebuild the
+// simulation with another law (Run::enter).
+//
 // Friction dissipates: in the energy budget its total never falls. The budget
 // finds it as the remainder of the contacts' work (Simulation::energy_budget),
 // so anything else that changes the stored elastic energy shows as friction
@@ -10,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include "run_case.hpp"
 
@@ -42,6 +47,32 @@ TEST(PhaseEnergy, FrictionNeverFallsWhenTheModulusChangesAfterCompaction) {
         << "row " << row << ", phase " << phase[row - 1] << " -> " << phase[row];
   }
   EXPECT_GT(friction.back(), 0.0);
+}
+
+// The summary's speed line splits the kernel's time per grain-step into its
+// phases, over the whole session: the split of every simulation the run built
+// (compaction, settling, shearing) adds up to the total, less the little the
+// steps spend outside the kernel's phases (the servo, the groups' sums).
+TEST(RunSummary, PhaseSplitAddsUpToTheKernelTimeAcrossPhaseChanges) {
+  const auto directory = fresh_directory("gouge-phase-split");
+  const CommandResult result = run_child(gouge_executable, small_run(directory, 1000, 2),
+                                         ChildLogs::combined(directory.string() + ".log"));
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  const std::string output = result.output();
+  const std::size_t line = output.find(" ns per grain-step in the kernel");
+  ASSERT_NE(line, std::string::npos) << output;
+  const std::size_t start = output.rfind(": ", line);
+  ASSERT_NE(start, std::string::npos);
+  double total = 0.0, integrate = 0.0, neighbour = 0.0, force = 0.0, gather = 0.0;
+  ASSERT_EQ(std::sscanf(output.c_str() + start,
+                        ": %lf ns per grain-step in the kernel (integrate %lf, neighbour %lf, "
+                        "force %lf, gather %lf)",
+                        &total, &integrate, &neighbour, &force, &gather),
+            5)
+      << output.substr(start, 200);
+  const double split = integrate + neighbour + force + gather;
+  EXPECT_GT(split, 0.8 * total) << output.substr(start, 200);
+  EXPECT_LT(split, 1.0 * total + 0.2) << output.substr(start, 200);  // printed to 0.1 each
 }
 
 }  // namespace
