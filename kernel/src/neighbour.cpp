@@ -121,25 +121,26 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
 }
 
 void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
-                     double skin, PairList& pairs) {
+                     double skin, PairList& pairs, SearchScratch& scratch) {
   const std::size_t n = particles.size();
   const std::int64_t cells = grid.cell_count();
 
   // Cell list by counting sort; members of a cell stay in index order.
-  std::vector<int> cell(n);
-  std::vector<std::uint32_t> cell_begin(static_cast<std::size_t>(cells) + 1, 0);
+  std::vector<int>& cell = scratch.cell;
+  std::vector<std::uint32_t>& cell_begin = scratch.cell_begin;
+  std::vector<std::uint32_t>& cell_members = scratch.cell_members;
+  cell.resize(n);
+  cell_begin.assign(static_cast<std::size_t>(cells) + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
     cell[p] =
         grid.cell_of(particles.position_x[p], particles.position_y[p], particles.position_z[p]);
     ++cell_begin[static_cast<std::size_t>(cell[p]) + 1];
   }
   std::partial_sum(cell_begin.begin(), cell_begin.end(), cell_begin.begin());
-  std::vector<std::uint32_t> cell_members(n);
-  {
-    std::vector<std::uint32_t> fill(cell_begin.begin(), cell_begin.end() - 1);
-    for (std::size_t p = 0; p < n; ++p)
-      cell_members[fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
-  }
+  cell_members.resize(n);
+  scratch.fill.assign(cell_begin.begin(), cell_begin.end() - 1);
+  for (std::size_t p = 0; p < n; ++p)
+    cell_members[scratch.fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
 
   const double length = box.length_x;
   const double half_length = 0.5 * length;
@@ -192,14 +193,14 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   // does not depend on how TBB schedules the chunks (and the search, the
   // rebuild's largest part, is not run twice to count and then fill).
   constexpr std::size_t chunk_particles = 256;
-  struct ChunkPairs {
-    std::vector<std::int32_t> first, second;
-    std::vector<double> shift_x;
-  };
   const std::size_t chunks = (n + chunk_particles - 1) / chunk_particles;
-  std::vector<ChunkPairs> found(chunks);
+  std::vector<SearchScratch::ChunkPairs>& found = scratch.found;
+  if (found.size() < chunks) found.resize(chunks);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
-    ChunkPairs& mine = found[chunk];
+    SearchScratch::ChunkPairs& mine = found[chunk];
+    mine.first.clear();
+    mine.second.clear();
+    mine.shift_x.clear();
     const std::size_t end = std::min(n, (chunk + 1) * chunk_particles);
     for (std::size_t i = chunk * chunk_particles; i < end; ++i) {
       for_each_partner(i, [&](std::size_t j, double shift) {
@@ -209,12 +210,13 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
       });
     }
   });
-  std::vector<std::size_t> chunk_begin(chunks + 1, 0);
+  std::vector<std::size_t>& chunk_begin = scratch.chunk_begin;
+  chunk_begin.assign(chunks + 1, 0);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
     chunk_begin[chunk + 1] = chunk_begin[chunk] + found[chunk].first.size();
   pairs.resize(chunk_begin[chunks]);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
-    const ChunkPairs& mine = found[chunk];
+    const SearchScratch::ChunkPairs& mine = found[chunk];
     const auto at = static_cast<std::ptrdiff_t>(chunk_begin[chunk]);
     std::copy(mine.first.begin(), mine.first.end(), pairs.first.begin() + at);
     std::copy(mine.second.begin(), mine.second.end(), pairs.second.begin() + at);
@@ -271,7 +273,7 @@ void build_gather_lists(PairList& pairs, std::size_t n) {
   }
   pairs.gather_begin.assign(n + 1, 0);
   std::partial_sum(entries_of.begin(), entries_of.end(), pairs.gather_begin.begin() + 1);
-  pairs.gather_entries.assign(2 * pairs.count, 0);
+  assign_with_room(pairs.gather_entries, 2 * pairs.count, 0u);
   std::vector<std::uint32_t> fill(pairs.gather_begin.begin(), pairs.gather_begin.end() - 1);
   for (std::size_t k = 0; k < pairs.count; ++k)
     pairs.gather_entries[fill[static_cast<std::size_t>(pairs.first[k])]++] =
@@ -290,8 +292,10 @@ std::pair<std::int64_t, std::int64_t> history_key(const SavedHistory::Entry& ent
 
 }  // namespace
 
-SavedHistory save_history(const PairList& pairs, const ParticleStore& particles) {
-  SavedHistory history;
+void save_history(const PairList& pairs, const ParticleStore& particles, SavedHistory& history) {
+  history.entries.clear();
+  history.low_begin.clear();
+  history.first_low_id = 0;
   for (std::size_t k = 0; k < pairs.count; ++k) {
     if (pairs.spring_x[k] == 0.0 && pairs.spring_y[k] == 0.0 && pairs.spring_z[k] == 0.0 &&
         pairs.dissipated_normal[k] == 0.0 && pairs.dissipated_tangential[k] == 0.0 &&
@@ -311,7 +315,7 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
   const auto by_key = [](const SavedHistory::Entry& l, const SavedHistory::Entry& r) {
     return history_key(l) < history_key(r);
   };
-  if (history.entries.empty()) return history;
+  if (history.entries.empty()) return;
   std::int64_t lowest = history.entries.front().low_id, highest = lowest;
   for (const auto& entry : history.entries) {
     lowest = std::min(lowest, entry.low_id);
@@ -323,7 +327,7 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
   const auto span = static_cast<std::uint64_t>(highest) - static_cast<std::uint64_t>(lowest) + 1;
   if (span > 4 * history.entries.size() + 1024) {
     std::sort(history.entries.begin(), history.entries.end(), by_key);
-    return history;
+    return;
   }
   history.first_low_id = lowest;
   std::vector<std::uint32_t>& begin = history.low_begin;
@@ -331,14 +335,14 @@ SavedHistory save_history(const PairList& pairs, const ParticleStore& particles)
   for (const auto& entry : history.entries)
     ++begin[static_cast<std::size_t>(entry.low_id - lowest) + 1];
   std::partial_sum(begin.begin(), begin.end(), begin.begin());
-  std::vector<SavedHistory::Entry> sorted(history.entries.size());
-  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  std::vector<SavedHistory::Entry>& sorted = history.sorted;
+  sorted.resize(history.entries.size());
+  history.fill.assign(begin.begin(), begin.end() - 1);
   for (const auto& entry : history.entries)
-    sorted[fill[static_cast<std::size_t>(entry.low_id - lowest)]++] = entry;
+    sorted[history.fill[static_cast<std::size_t>(entry.low_id - lowest)]++] = entry;
   for (std::size_t l = 0; l < span; ++l)
     std::sort(sorted.begin() + begin[l], sorted.begin() + begin[l + 1], by_key);
-  history.entries = std::move(sorted);
-  return history;
+  history.entries.swap(sorted);
 }
 
 namespace {

@@ -45,11 +45,27 @@ void wrap_positions(ParticleStore& particles, const Box& box);
 // and rigid-group members after them; stable within a cell.
 std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const CellGrid& grid);
 
+// What a neighbour search works in, kept from one rebuild to the next: the
+// cell list and each chunk's pairs. Fresh memory is dear (on these machines
+// the first touch of a 4 kB page costs about 13 µs), and with buffers made
+// anew each time the first rebuilds of a run took 2-4 times as long as later
+// ones.
+struct SearchScratch {
+  std::vector<int> cell;
+  std::vector<std::uint32_t> cell_begin, cell_members, fill;
+  struct ChunkPairs {
+    std::vector<std::int32_t> first, second;
+    std::vector<double> shift_x;
+  };
+  std::vector<ChunkPairs> found;
+  std::vector<std::size_t> chunk_begin;
+};
+
 // Fills first, second, shift_x, gather_begin and gather_entries of
 // `pairs` with every pair (i < j) closer than r_i + r_j + skin, excluding pairs
 // of two rigid-group members. Deterministic and parallel (call inside an arena).
 void build_half_list(const ParticleStore& particles, const Box& box, const CellGrid& grid,
-                     double skin, PairList& pairs);
+                     double skin, PairList& pairs, SearchScratch& scratch);
 
 // |x_j − x_i|² of pair k under its periodic image, m², from the particle arrays.
 inline double pair_distance_squared(const PairList& pairs, const ParticleStore& particles,
@@ -91,14 +107,25 @@ struct SavedHistory {
   // empty otherwise, and then restore_history searches the sorted entries.
   std::int64_t first_low_id = 0;
   std::vector<std::uint32_t> low_begin;
+  // The counting sort's output and cursors, swapped with entries; kept, like
+  // entries, for the next rebuild (see SearchScratch).
+  std::vector<Entry> sorted;
+  std::vector<std::uint32_t> fill;
 };
 struct Dissipation {
   double normal = 0.0, tangential = 0.0, work = 0.0;  // J (see PairList)
 };
-SavedHistory save_history(const PairList& pairs, const ParticleStore& particles);
+// Saves the history of `pairs` into `history`, replacing what it held.
+void save_history(const PairList& pairs, const ParticleStore& particles, SavedHistory& history);
 // Gives the new pairs their history; returns what the pairs that are gone had
 // dissipated (summed in key order, so the same for any thread count).
 Dissipation restore_history(const SavedHistory& history, PairList& pairs,
                             const ParticleStore& particles);
+
+// Everything a rebuild keeps for the next one.
+struct RebuildScratch {
+  SavedHistory history;
+  SearchScratch search;
+};
 
 }  // namespace gouge::detail

@@ -6,15 +6,15 @@ void PairList::resize(std::size_t real_count) {
   count = real_count;
   const std::size_t padded = (real_count + pair_padding - 1) / pair_padding * pair_padding;
   for (auto* array : {&first, &second})
-    array->assign(padded, 0);
+    assign_with_room(*array, padded, 0);
   for (auto* array :
        {&shift_x, &stiffness, &damping, &tangential_stiffness_ratio, &tangential_damping_ratio,
         &friction, &spring_x, &spring_y, &spring_z, &dissipated_normal, &dissipated_tangential,
         &contact_work, &last_force_x, &last_force_y, &last_force_z}) {
-    array->assign(padded, 0.0);
+    assign_with_room(*array, padded, 0.0);
   }
-  results.assign(padded, PairResult{});
-  radius_sum.assign(padded, 0.0);
+  assign_with_room(results, padded, PairResult{});
+  assign_with_room(radius_sum, padded, 0.0);
   // Padding entries pair particle 0 with its image 1e100 m away, so
   // d² < (r_i + r_j)² never holds, everything stays finite, and they
   // contribute nothing.

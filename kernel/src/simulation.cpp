@@ -37,7 +37,9 @@ void require_positive(double value, const char* key, const char* unit) {
 }  // namespace
 
 Simulation::Simulation(const SimulationSettings& settings, MaterialTable materials)
-    : settings_(settings), materials_(std::move(materials)) {
+    : settings_(settings),
+      materials_(std::move(materials)),
+      rebuild_scratch_(std::make_unique<detail::RebuildScratch>()) {
   require_positive(settings_.time_step, "time_step", "s");
   if (!(settings_.skin >= 0.0) || !std::isfinite(settings_.skin)) {
     throw std::invalid_argument("skin = " + std::to_string(settings_.skin) +
@@ -221,7 +223,8 @@ void Simulation::rebuild() {
   }
   run_in_arena([&] {
     detail::require_unique_ids(particles_);
-    const detail::SavedHistory history = detail::save_history(pairs_, particles_);
+    detail::SavedHistory& history = rebuild_scratch_->history;
+    detail::save_history(pairs_, particles_, history);
     detail::wrap_positions(particles_, settings_.box);
     double largest_radius = 0.0;
     for (double r : particles_.radius)
@@ -231,7 +234,8 @@ void Simulation::rebuild() {
     particles_.permute(detail::spatial_order(particles_, grid));
     free_count_ = static_cast<std::size_t>(std::count_if(
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
-    detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_);
+    detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_,
+                            rebuild_scratch_->search);
     // Gather entries (2k + role) and sum targets are 32-bit.
     constexpr std::size_t largest_pair_count = (std::size_t{1} << 31) - pair_padding - 1;
     if (pairs_.count > largest_pair_count)

@@ -110,8 +110,8 @@ void Simulation::assign_slices() {
               static_cast<std::uint32_t>(b));
   }
   const std::size_t padded = built ? pairs_.padded_count() : 0;
-  pairs_.first_sum.assign(padded, 0);
-  pairs_.second_sum.assign(padded, 0);
+  assign_with_room(pairs_.first_sum, padded, 0u);
+  assign_with_room(pairs_.second_sum, padded, 0u);
   std::vector<std::uint32_t> slot_particle;  // the particle each cross slot belongs to
   const auto target = [&](std::size_t particle, std::size_t b) -> std::uint32_t {
     if (owner[particle] == b) return static_cast<std::uint32_t>(particle);
@@ -132,14 +132,14 @@ void Simulation::assign_slices() {
   const auto sink = static_cast<std::uint32_t>(n + slot_particle.size());
   for (std::size_t k = real_pairs; k < padded; ++k)
     pairs_.first_sum[k] = pairs_.second_sum[k] = sink;
-  pairs_.sums.assign(sink + 1, ParticleSum{});
+  assign_with_room(pairs_.sums, sink + 1, ParticleSum{});
   // Each particle's cross slots, in slot (so pair) order.
   pairs_.cross_begin.assign(n + 1, 0);
   for (std::uint32_t particle : slot_particle)
     ++pairs_.cross_begin[particle + 1];
   for (std::size_t p = 0; p < n; ++p)
     pairs_.cross_begin[p + 1] += pairs_.cross_begin[p];
-  pairs_.cross_sums.assign(slot_particle.size(), 0);
+  assign_with_room(pairs_.cross_sums, slot_particle.size(), 0u);
   std::vector<std::uint32_t> fill(pairs_.cross_begin.begin(), pairs_.cross_begin.end() - 1);
   for (std::size_t slot = 0; slot < slot_particle.size(); ++slot)
     pairs_.cross_sums[fill[slot_particle[slot]]++] = static_cast<std::uint32_t>(n + slot);

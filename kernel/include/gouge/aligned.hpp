@@ -53,4 +53,17 @@ struct AlignedAllocator {
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
+// array.assign(count, value), with room to grow by an eighth when it must
+// allocate: the pair-sized arrays grow by a few pairs at many rebuilds, and
+// each new allocation is fresh memory, whose first touch is dear (about 13 µs
+// per 4 kB page on these machines; kernel/src/neighbour.hpp).
+template <class Vector, class Value>
+void assign_with_room(Vector& array, std::size_t count, const Value& value) {
+  if (count > array.capacity()) {
+    array.clear();  // nothing to copy into the new allocation
+    array.reserve(count + count / 8);
+  }
+  array.assign(count, value);
+}
+
 }  // namespace gouge

@@ -31,8 +31,9 @@
 namespace gouge {
 
 namespace detail {
-struct Kinematics;  // kernel/src/kinematics.hpp
-}
+struct Kinematics;      // kernel/src/kinematics.hpp
+struct RebuildScratch;  // kernel/src/neighbour.hpp
+}  // namespace detail
 
 // Planar walls a simulation may have (a small fixed number keeps the per-step
 // gather free of allocation).
@@ -262,7 +263,7 @@ class Simulation {
   std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
-  std::vector<double> slice_largest_;
+  std::vector<double> slice_largest_;  // per slice: largest squared move since the build, m²
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
   };
@@ -274,11 +275,12 @@ class Simulation {
   bool budget_started_ = false;
   std::vector<std::array<int, 3>> wall_last_forces_;  // particle fields: each wall's last force
   std::array<int, 4> wall_energy_fields_{};  // per particle: wall dissipation (3) and wall work, J
-  std::vector<Eigen::Vector3d>
-      previous_group_forces_;  // per slice: largest squared displacement since the build
+  std::vector<Eigen::Vector3d> previous_group_forces_;  // N, each group's contact force last step
   ForceKernel kernel_ = ForceKernel::scalar;
   struct ThreadArena;  // the TBB arena, kept out of the public header
   std::unique_ptr<ThreadArena> arena_;
+  // The buffers a rebuild works in, kept for the next one (neighbour.hpp).
+  std::unique_ptr<detail::RebuildScratch> rebuild_scratch_;
   PhaseTimes times_;
 };
 
