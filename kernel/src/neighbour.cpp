@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <tbb/blocked_range.h>
@@ -226,14 +227,16 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
 }
 
 void order_pairs_in_blocks(const ParticleStore& particles,
-                           const std::vector<std::size_t>& grain_bounds, PairList& pairs) {
+                           const std::vector<std::size_t>& grain_bounds, PairList& pairs,
+                           PairOrderScratch& scratch) {
   const std::size_t count = pairs.count;
   const auto in_contact = [&](std::size_t k) {
     const double reach = particles.radius[static_cast<std::size_t>(pairs.first[k])] +
                          particles.radius[static_cast<std::size_t>(pairs.second[k])];
     return pair_distance_squared(pairs, particles, k) < reach * reach;
   };
-  std::vector<std::uint32_t> order(count);
+  std::vector<std::uint32_t>& order = scratch.order;
+  order.resize(count);
   std::iota(order.begin(), order.end(), 0u);
   // Blocks follow each other in the list (sorted by i); the last block also
   // takes any pair whose first particle is a member (none: members never pair
@@ -252,14 +255,19 @@ void order_pairs_in_blocks(const ParticleStore& particles,
                           [&](std::uint32_t k) { return in_contact(k); });
     begin = end;
   }
-  const auto permute = [&](auto& array) {
-    const auto original = array;
+  // Into the spare, then swapped: the array's old buffer is the next spare.
+  const auto permute = [&](auto& array, auto& spare) {
+    assign_with_room(spare, array.size(),
+                     typename std::remove_reference_t<decltype(array)>::value_type{});
     for (std::size_t k = 0; k < count; ++k)
-      array[k] = original[order[k]];
+      spare[k] = array[order[k]];
+    std::copy(array.begin() + static_cast<std::ptrdiff_t>(count), array.end(),
+              spare.begin() + static_cast<std::ptrdiff_t>(count));  // the padding
+    array.swap(spare);
   };
-  permute(pairs.first);
-  permute(pairs.second);
-  permute(pairs.shift_x);
+  permute(pairs.first, scratch.indices);
+  permute(pairs.second, scratch.indices);
+  permute(pairs.shift_x, scratch.shifts);
   build_gather_lists(pairs, particles.size());
 }
 

@@ -85,9 +85,16 @@ inline double pair_distance_squared(const PairList& pairs, const ParticleStore& 
 // then meets whole SIMD batches of pairs apart, which it skips (measured on
 // shear8k at one thread, medians of 4 in one run: force phase 31.6 -> 27.1 ns
 // per grain-step).
-// Rebuilds the gather lists.
+// Rebuilds the gather lists. `scratch` holds the permutation and a spare
+// buffer per element type, kept for the next rebuild (see SearchScratch).
+struct PairOrderScratch {
+  std::vector<std::uint32_t> order;
+  AlignedVector<std::int32_t> indices;
+  AlignedVector<double> shifts;
+};
 void order_pairs_in_blocks(const ParticleStore& particles,
-                           const std::vector<std::size_t>& grain_bounds, PairList& pairs);
+                           const std::vector<std::size_t>& grain_bounds, PairList& pairs,
+                           PairOrderScratch& scratch);
 
 // Fills gather_begin and gather_entries from first and second (n particles).
 void build_gather_lists(PairList& pairs, std::size_t n);
@@ -126,6 +133,7 @@ Dissipation restore_history(const SavedHistory& history, PairList& pairs,
 struct RebuildScratch {
   SavedHistory history;
   SearchScratch search;
+  PairOrderScratch pair_order;
 };
 
 }  // namespace gouge::detail

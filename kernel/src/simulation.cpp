@@ -242,7 +242,8 @@ void Simulation::rebuild() {
       throw std::runtime_error("the neighbour list holds " + std::to_string(pairs_.count) +
                                " pairs; at most " + std::to_string(largest_pair_count) +
                                " are allowed");
-    detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_);
+    detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_,
+                                  rebuild_scratch_->pair_order);
     const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
     retired_dissipation_.normal += retired.normal;
     retired_dissipation_.tangential += retired.tangential;
