@@ -143,15 +143,33 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   for (std::size_t p = 0; p < n; ++p)
     cell_members[scratch.fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
 
+  std::uint32_t fullest = 0;  // most particles in one cell
+  for (std::size_t c = 0; c < static_cast<std::size_t>(cells); ++c)
+    fullest = std::max(fullest, cell_begin[c + 1] - cell_begin[c]);
+
   const double length = box.length_x;
   const double half_length = 0.5 * length;
-  // Calls visit(j, shift_x) for every partner j > i of particle i within reach.
-  const auto for_each_partner = [&](std::size_t i, auto&& visit) {
+  // Appends to `mine` every partner j > i of particle i within reach, in
+  // stencil and cell order. Branch-free: every candidate is written and kept
+  // (count advanced) only if it qualifies, since the test is a coin toss for
+  // the branch predictor (about half the candidates are within reach).
+  const auto add_partners = [&](std::size_t i, SearchScratch::ChunkPairs& mine) {
+    const std::size_t room = mine.count + 27 * std::size_t{fullest};
+    if (room > mine.second.size()) {
+      mine.first.resize(2 * room);
+      mine.second.resize(2 * room);
+      mine.shift_x.resize(2 * room);
+    }
+    std::int32_t* const first = mine.first.data();
+    std::int32_t* const second = mine.second.data();
+    double* const shift_x = mine.shift_x.data();
+    std::size_t count = mine.count;
     const auto [cx, cy, cz] = grid.coordinates(cell[i]);
     const double xi = particles.position_x[i], yi = particles.position_y[i],
                  zi = particles.position_z[i];
     const double ri = particles.radius[i];
     const bool member_i = particles.group[i] >= 0;
+    const bool periodic = box.periodic_x;
     for (int oz = -1; oz <= 1; ++oz) {
       const int z = cz + oz;
       if (z < 0 || z >= grid.count_z) continue;
@@ -168,25 +186,26 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
           const std::size_t c = static_cast<std::size_t>(grid.index(x, y, z));
           for (std::uint32_t m = cell_begin[c]; m < cell_begin[c + 1]; ++m) {
             const std::size_t j = cell_members[m];
-            if (j <= i) continue;
-            if (member_i && particles.group[j] >= 0)
-              continue;  // rigid members never meet each other
-            double dx = particles.position_x[j] - xi;
-            double shift = 0.0;
-            if (box.periodic_x) {
-              if (dx > half_length)
-                shift = -length;
-              else if (dx < -half_length)
-                shift = length;
-              dx += shift;
-            }
+            const double raw_dx = particles.position_x[j] - xi;
+            const double shift = !periodic               ? 0.0
+                                 : raw_dx > half_length  ? -length
+                                 : raw_dx < -half_length ? length
+                                                         : 0.0;
+            const double dx = raw_dx + shift;
             const double dy = particles.position_y[j] - yi, dz = particles.position_z[j] - zi;
             const double reach = ri + particles.radius[j] + skin;
-            if (dx * dx + dy * dy + dz * dz < reach * reach) visit(j, shift);
+            // Rigid members never meet each other.
+            const bool keep = (j > i) & !(member_i & (particles.group[j] >= 0)) &
+                              (dx * dx + dy * dy + dz * dz < reach * reach);
+            first[count] = static_cast<std::int32_t>(i);
+            second[count] = static_cast<std::int32_t>(j);
+            shift_x[count] = shift;
+            count += keep ? 1 : 0;
           }
         }
       }
     }
+    mine.count = count;
   };
 
   // One search per particle: each fixed chunk of particles lists its pairs in
@@ -199,29 +218,23 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   if (found.size() < chunks) found.resize(chunks);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
     SearchScratch::ChunkPairs& mine = found[chunk];
-    mine.first.clear();
-    mine.second.clear();
-    mine.shift_x.clear();
+    mine.count = 0;
     const std::size_t end = std::min(n, (chunk + 1) * chunk_particles);
-    for (std::size_t i = chunk * chunk_particles; i < end; ++i) {
-      for_each_partner(i, [&](std::size_t j, double shift) {
-        mine.first.push_back(static_cast<std::int32_t>(i));
-        mine.second.push_back(static_cast<std::int32_t>(j));
-        mine.shift_x.push_back(shift);
-      });
-    }
+    for (std::size_t i = chunk * chunk_particles; i < end; ++i)
+      add_partners(i, mine);
   });
   std::vector<std::size_t>& chunk_begin = scratch.chunk_begin;
   chunk_begin.assign(chunks + 1, 0);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
-    chunk_begin[chunk + 1] = chunk_begin[chunk] + found[chunk].first.size();
+    chunk_begin[chunk + 1] = chunk_begin[chunk] + found[chunk].count;
   pairs.resize(chunk_begin[chunks]);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
     const SearchScratch::ChunkPairs& mine = found[chunk];
     const auto at = static_cast<std::ptrdiff_t>(chunk_begin[chunk]);
-    std::copy(mine.first.begin(), mine.first.end(), pairs.first.begin() + at);
-    std::copy(mine.second.begin(), mine.second.end(), pairs.second.begin() + at);
-    std::copy(mine.shift_x.begin(), mine.shift_x.end(), pairs.shift_x.begin() + at);
+    const auto count = static_cast<std::ptrdiff_t>(mine.count);
+    std::copy(mine.first.begin(), mine.first.begin() + count, pairs.first.begin() + at);
+    std::copy(mine.second.begin(), mine.second.begin() + count, pairs.second.begin() + at);
+    std::copy(mine.shift_x.begin(), mine.shift_x.begin() + count, pairs.shift_x.begin() + at);
   });
   build_gather_lists(pairs, n);
 }

@@ -53,9 +53,10 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& particles, const C
 struct SearchScratch {
   std::vector<int> cell;
   std::vector<std::uint32_t> cell_begin, cell_members, fill;
-  struct ChunkPairs {
+  struct ChunkPairs {  // the first `count` entries are the chunk's pairs
     std::vector<std::int32_t> first, second;
     std::vector<double> shift_x;
+    std::size_t count = 0;
   };
   std::vector<ChunkPairs> found;
   std::vector<std::size_t> chunk_begin;
