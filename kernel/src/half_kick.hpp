@@ -16,27 +16,36 @@ struct Velocities {
   double wx, wy, wz;  // rad/s
 };
 
-inline Velocities half_kick(const ParticleStore& p, std::size_t q, double half_step,
-                            const double force[3], const double torque[3]) {
-  const double inverse_mass = p.inverse_mass[q], inverse_inertia = p.inverse_inertia[q];
-  return {p.velocity_x[q] + half_step * force[0] * inverse_mass,
-          p.velocity_y[q] + half_step * force[1] * inverse_mass,
-          p.velocity_z[q] + half_step * force[2] * inverse_mass,
-          p.angular_velocity_x[q] + half_step * torque[0] * inverse_inertia,
-          p.angular_velocity_y[q] + half_step * torque[1] * inverse_inertia,
-          p.angular_velocity_z[q] + half_step * torque[2] * inverse_inertia};
+// v + ½ dt F/m, ω + ½ dt τ/I: the one formula both halves use.
+inline Velocities half_kick(const Velocities& v, double inverse_mass, double inverse_inertia,
+                            double half_step, const double force[3], const double torque[3]) {
+  return {v.vx + half_step * force[0] * inverse_mass,
+          v.vy + half_step * force[1] * inverse_mass,
+          v.vz + half_step * force[2] * inverse_mass,
+          v.wx + half_step * torque[0] * inverse_inertia,
+          v.wy + half_step * torque[1] * inverse_inertia,
+          v.wz + half_step * torque[2] * inverse_inertia};
 }
 
-// The second half-kick, from a grain's record: its half-step velocities
-// (kinematics.hpp), and its inverse mass and inertia.
+// The first half-kick, from the store.
+inline Velocities half_kick(const ParticleStore& p, std::size_t q, double half_step,
+                            const double force[3], const double torque[3]) {
+  return half_kick({p.velocity_x[q], p.velocity_y[q], p.velocity_z[q], p.angular_velocity_x[q],
+                    p.angular_velocity_y[q], p.angular_velocity_z[q]},
+                   p.inverse_mass[q], p.inverse_inertia[q], half_step, force, torque);
+}
+
+// A record's velocities: within a step, a free grain's half-step ones (kinematics.hpp).
+inline Velocities record_velocities(const Kinematics& k) {
+  return {k.velocity_x, k.velocity_y, k.velocity_z, k.spin_x, k.spin_y, k.spin_z};
+}
+
+// The second half-kick, from a grain's record: its half-step velocities, and
+// its inverse mass and inertia.
 inline Velocities half_kick(const Kinematics& k, double half_step, const double force[3],
                             const double torque[3]) {
-  return {k.velocity_x + half_step * force[0] * k.inverse_mass,
-          k.velocity_y + half_step * force[1] * k.inverse_mass,
-          k.velocity_z + half_step * force[2] * k.inverse_mass,
-          k.spin_x + half_step * torque[0] * k.inverse_inertia,
-          k.spin_y + half_step * torque[1] * k.inverse_inertia,
-          k.spin_z + half_step * torque[2] * k.inverse_inertia};
+  return half_kick(record_velocities(k), k.inverse_mass, k.inverse_inertia, half_step, force,
+                   torque);
 }
 
 inline void store_velocities(ParticleStore& p, std::size_t q, const Velocities& v) {

@@ -215,11 +215,8 @@ void Simulation::rebuild() {
     // Between the two half-kicks: the free grains' half-step velocities are
     // in the records only (kinematics.hpp), and the store is about to be
     // reordered and the records packed again from it.
-    for (std::size_t q = 0; q < std::min(free_count_, kinematics_.size()); ++q) {
-      const detail::Kinematics& k = kinematics_[q];
-      detail::store_velocities(
-          particles_, q, {k.velocity_x, k.velocity_y, k.velocity_z, k.spin_x, k.spin_y, k.spin_z});
-    }
+    for (std::size_t q = 0; q < std::min(free_count_, kinematics_.size()); ++q)
+      detail::store_velocities(particles_, q, detail::record_velocities(kinematics_[q]));
   }
   run_in_arena([&] {
     detail::require_unique_ids(particles_);
