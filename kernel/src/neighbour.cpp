@@ -5,7 +5,6 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <utility>
 
 #include <tbb/blocked_range.h>
@@ -268,19 +267,10 @@ void order_pairs_in_blocks(const ParticleStore& particles,
                           [&](std::uint32_t k) { return in_contact(k); });
     begin = end;
   }
-  // Into the spare, then swapped: the array's old buffer is the next spare.
-  const auto permute = [&](auto& array, auto& spare) {
-    assign_with_room(spare, array.size(),
-                     typename std::remove_reference_t<decltype(array)>::value_type{});
-    for (std::size_t k = 0; k < count; ++k)
-      spare[k] = array[order[k]];
-    std::copy(array.begin() + static_cast<std::ptrdiff_t>(count), array.end(),
-              spare.begin() + static_cast<std::ptrdiff_t>(count));  // the padding
-    array.swap(spare);
-  };
-  permute(pairs.first, scratch.indices);
-  permute(pairs.second, scratch.indices);
-  permute(pairs.shift_x, scratch.shifts);
+  // The real pairs reordered, the padding kept.
+  permute_through(pairs.first, order, scratch.indices);
+  permute_through(pairs.second, order, scratch.indices);
+  permute_through(pairs.shift_x, order, scratch.shifts);
   build_gather_lists(pairs, particles.size());
 }
 

@@ -85,17 +85,12 @@ int ParticleStore::field_index(const std::string& name) const {
 }
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  // One spare buffer per element type, handed from array to array (each
-  // array's old buffer is the next one's spare): one allocation per type
-  // instead of one per array, fresh memory being dear (kernel/src/neighbour.hpp).
+  // One spare buffer per element type (permute_through): one allocation per
+  // type instead of one per array, fresh memory being dear (kernel/src/neighbour.hpp).
   std::tuple<AlignedVector<double>, AlignedVector<std::int32_t>, AlignedVector<std::int64_t>>
       spares;
   for_each_array([&](auto& array) {
-    auto& reordered = std::get<std::remove_reference_t<decltype(array)>>(spares);
-    reordered.resize(array.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-      reordered[k] = array[order[k]];
-    array.swap(reordered);
+    permute_through(array, order, std::get<std::remove_reference_t<decltype(array)>>(spares));
   });
 }
 

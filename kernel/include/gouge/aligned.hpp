@@ -66,4 +66,22 @@ void assign_with_room(Vector& array, std::size_t count, const Value& value) {
   array.assign(count, value);
 }
 
+// Reorders the first order.size() entries of `array` (new k holds old
+// order[k]; the rest stay) through `spare`, then swaps the two: the array's
+// old buffer becomes the spare for the next array of its type, so reordering
+// many arrays allocates once per type, not once per array.
+template <class Vector, class Order>
+void permute_through(Vector& array, const Order& order, Vector& spare) {
+  if (spare.capacity() < array.capacity()) {  // as much room as the array has
+    spare.clear();
+    spare.reserve(array.capacity());
+  }
+  spare.resize(array.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    spare[k] = array[order[k]];
+  for (std::size_t k = order.size(); k < array.size(); ++k)
+    spare[k] = array[k];
+  array.swap(spare);
+}
+
 }  // namespace gouge
