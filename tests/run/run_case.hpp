@@ -46,6 +46,13 @@ inline std::vector<std::string> small_run(const std::filesystem::path& directory
           directory.string()};
 }
 
+// `gouge` with these arguments in a child process, its output logged beside
+// the run's directory (DIRECTORY.log).
+inline CommandResult run_gouge(const std::vector<std::string>& arguments,
+                               const std::filesystem::path& directory) {
+  return run_child(gouge_executable, arguments, ChildLogs::combined(directory.string() + ".log"));
+}
+
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }

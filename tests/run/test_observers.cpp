@@ -18,8 +18,7 @@ TEST(Observers, ARowAtEveryStepSeesTheContactsAcrossPhaseChanges) {
   std::vector<std::string> arguments = small_run(directory, 300, 2);
   std::replace(arguments.begin(), arguments.end(), std::string("run.series_every=100"),
                std::string("run.series_every=1"));
-  const CommandResult result =
-      run_child(gouge_executable, arguments, ChildLogs::combined(directory.string() + ".log"));
+  const CommandResult result = run_gouge(arguments, directory);
   ASSERT_EQ(result.exit_code, 0) << result.output();
 
   const output::RunFile file = output::RunFile::open(directory, output::Access::read_only);

@@ -25,8 +25,7 @@ TEST(PhaseEnergy, FrictionNeverFallsWhenTheModulusChangesAfterCompaction) {
   const auto directory = fresh_directory("gouge-phase-energy");
   std::vector<std::string> arguments = small_run(directory, 1000, 2);
   arguments.insert(arguments.begin() + 1, {"--set", "loading.compaction_youngs_modulus=20 GPa"});
-  const CommandResult result =
-      run_child(gouge_executable, arguments, ChildLogs::combined(directory.string() + ".log"));
+  const CommandResult result = run_gouge(arguments, directory);
   ASSERT_EQ(result.exit_code, 0) << result.output();
 
   const output::RunFile file = output::RunFile::open(directory, output::Access::read_only);
@@ -55,8 +54,7 @@ TEST(PhaseEnergy, FrictionNeverFallsWhenTheModulusChangesAfterCompaction) {
 // steps spend outside the kernel's phases (the servo, the groups' sums).
 TEST(RunSummary, PhaseSplitAddsUpToTheKernelTimeAcrossPhaseChanges) {
   const auto directory = fresh_directory("gouge-phase-split");
-  const CommandResult result = run_child(gouge_executable, small_run(directory, 1000, 2),
-                                         ChildLogs::combined(directory.string() + ".log"));
+  const CommandResult result = run_gouge(small_run(directory, 1000, 2), directory);
   ASSERT_EQ(result.exit_code, 0) << result.output();
   const std::string output = result.output();
   const std::size_t line = output.find(" ns per grain-step in the kernel");
