@@ -17,6 +17,7 @@ namespace gouge::detail {
 struct PairPassArguments {
   PairList* pairs;
   const Kinematics* kinematics;  // one record per particle, packed this step
+  std::size_t particle_count;    // records in `kinematics`
   double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
   bool store_history;            // false: springs are read, not written
   bool track_energy;             // with store_history: accumulate each pair's dissipation

@@ -3,6 +3,7 @@
 // an xsimd batch (SSE4.2, AVX2, AVX-512). Include only from the per-instruction-
 // set translation units.
 
+#include <algorithm>
 #include <cstdint>
 #include <type_traits>
 
@@ -344,6 +345,32 @@ template <class Real, class Entries>
           L::load(&entries.tangential_damping_ratio[k]), L::load(&entries.friction[k])};
 }
 
+// How far ahead of a batch's first particle i the pass prefetches records, in
+// records. A pair's j lies ahead of i (j > i; on shear8k and its tilings j − i
+// has a median of 14 and a 90th percentile of 129), so the pass reads most
+// records first as some j, ahead of the sequential run of i, at addresses the
+// hardware prefetcher does not guess. Fetching them this far ahead of i
+// (18 kB) puts them in cache before that first read; once the records no longer
+// fit in cache, the pass waited on those reads (gouge-bench scaling, 16 tiles,
+// one thread, medians of 3: force phase 53.2 -> 34.0 ns per grain-step; no
+// prefetch of the pair arrays themselves, which stream in order, helped).
+inline constexpr std::size_t record_lookahead = 192;
+
+// The records `record_lookahead` beyond particle i, as many cache lines as a
+// batch of `width` pairs advances i by: at most 40 bytes of records per pair
+// (the pairs in contact come first, about 2.5 per grain), so 48 bytes per pair.
+template <std::size_t width>
+[[gnu::always_inline]] inline void prefetch_records_ahead(const PairPassArguments& args,
+                                                          std::int32_t i) {
+  constexpr std::size_t line = 64;
+  constexpr std::size_t lines = (width * 48 + line - 1) / line;
+  const std::size_t ahead =
+      std::min(static_cast<std::size_t>(i) + record_lookahead, args.particle_count - 1);
+  const char* record = reinterpret_cast<const char*>(args.kinematics + ahead);
+  for (std::size_t l = 0; l < lines; ++l)
+    __builtin_prefetch(record + l * line);
+}
+
 template <class Real>
 void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
   using L = Lanes<Real>;
@@ -361,6 +388,7 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   const Real zero(0.0);
 
   for (std::size_t k = begin; k < end; k += L::width) {
+    prefetch_records_ahead<L::width>(args, pairs.first[k]);
     const PartnerLanes<Real> i = L::partner(args.kinematics, &pairs.first[k]);
     const PartnerLanes<Real> j = L::partner(args.kinematics, &pairs.second[k]);
     // Separation x_j − x_i under the pair's periodic image.

@@ -320,13 +320,9 @@ void Simulation::compute_forces() {
 void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto start = std::chrono::steady_clock::now();
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
-  const detail::PairPassArguments args{&pairs_,
-                                       kinematics_.data(),
-                                       advance ? settings_.time_step : 0.0,
-                                       advance,
-                                       settings_.track_energy,
-                                       settings_.time_step,
-                                       results == PairResults::keep};
+  const detail::PairPassArguments args{
+      &pairs_, kinematics_.data(),     kinematics_.size(),  advance ? settings_.time_step : 0.0,
+      advance, settings_.track_energy, settings_.time_step, results == PairResults::keep};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   ParticleStore& p = particles_;
