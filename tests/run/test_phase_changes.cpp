@@ -51,7 +51,9 @@ TEST(PhaseEnergy, FrictionNeverFallsWhenTheModulusChangesAfterCompaction) {
 // The summary's speed line splits the kernel's time per grain-step into its
 // phases, over the whole session: the split of every simulation the run built
 // (compaction, settling, shearing) adds up to the total, less the little the
-// steps spend outside the kernel's phases (the servo, the groups' sums).
+// steps spend outside the kernel's phases (the servo, the groups' sums), and
+// never to more: the forces computed between phases (a new law's, the start's,
+// a breakage pass's) count in neither.
 TEST(RunSummary, PhaseSplitAddsUpToTheKernelTimeAcrossPhaseChanges) {
   const auto directory = fresh_directory("gouge-phase-split");
   const CommandResult result = run_gouge(small_run(directory, 1000, 2), directory);

@@ -75,6 +75,12 @@ struct PhaseTimes {
     rebuilds += other.rebuilds;
     return *this;
   }
+  // The time spent between two readings of one simulation's phase_times().
+  friend PhaseTimes operator-(const PhaseTimes& later, const PhaseTimes& earlier) {
+    return {later.integrate - earlier.integrate, later.neighbour - earlier.neighbour,
+            later.force - earlier.force, later.gather - earlier.gather,
+            later.rebuilds - earlier.rebuilds};
+  }
 };
 
 // One planar wall's contact with a free grain (δ > 0), from Simulation::wall_contacts:

@@ -103,7 +103,9 @@ class Run {
   SnapshotStress stress_;
   Fragmentation fragmentation_{config_};
   double output_seconds_ = 0.0, kernel_seconds_ = 0.0, breakage_seconds_ = 0.0;
-  PhaseTimes earlier_phase_times_;  // of the simulations this session replaced (Run::enter)
+  // The kernel's phases over the same steps as kernel_seconds_ (Run::advance),
+  // whichever simulation took them: not the forces computed between phases.
+  PhaseTimes phase_times_;
   std::int64_t session_steps_ = 0;
   Clock::time_point last_flush_ = Clock::now();
   std::optional<Progress> progress_;
@@ -223,7 +225,6 @@ void Run::enter(Phase phase) {
     KernelState kernel = simulation_->save_state();
     kernel.rebuild_due = true;
     kernel.forces_due = true;
-    earlier_phase_times_ += simulation_->phase_times();
     simulation_ = make_simulation(config_, phase, threads_);
     simulation_->restore_state(kernel);
   }
@@ -253,6 +254,7 @@ void Run::enter(Phase phase) {
 
 void Run::advance(std::int64_t steps) {
   const Clock::time_point started = Clock::now();
+  const PhaseTimes phases_before = simulation_->phase_times();
   follow_top_plate(*simulation_);
   if (servo_updates_every_step(config_, state_.phase)) {
     // The pair results only for the last step, which the observers read.
@@ -265,6 +267,7 @@ void Run::advance(std::int64_t steps) {
     simulation_->run(steps);
   }
   session_steps_ += steps;
+  phase_times_ += simulation_->phase_times() - phases_before;
   kernel_seconds_ += std::chrono::duration<double>(Clock::now() - started).count();
 }
 
@@ -468,11 +471,9 @@ int Run::execute() {
     return failure_code_;
   }
   file_->close();
-  PhaseTimes phases = earlier_phase_times_;
-  phases += simulation_->phase_times();
   print_summary(log_, request_.directory, config_,
                 RunTimes{kernel_seconds_, output_seconds_, breakage_seconds_, session_steps_,
-                         grains, phases});
+                         grains, phase_times_});
   return 0;
 }
 

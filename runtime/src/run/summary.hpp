@@ -19,7 +19,8 @@ struct RunTimes {
   double breakage_seconds = 0.0;  // wall time in breakage passes
   std::int64_t steps = 0;         // steps taken in this session
   std::int64_t grains = 0;
-  PhaseTimes phases;  // the kernel's split of this session, over every Simulation it built
+  PhaseTimes
+      phases;  // the kernel's split of kernel_seconds: this session's steps, in every Simulation
 };
 
 // The steady-state figures of a finished run's series.
