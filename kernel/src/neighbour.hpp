@@ -109,15 +109,15 @@ struct SavedHistory {
     double normal, tangential, work;   // J, the pair's energy budget so far
     double force_x, force_y, force_z;  // N, last force on the low-id particle (energy tracking)
   };
-  std::vector<Entry> entries;  // sorted by (low_id, high_id)
+  AlignedVector<Entry> entries;  // sorted by (low_id, high_id)
   // Where each low id's entries begin, when the ids are dense enough for a
   // table (entries of low id l: [low_begin[l − first_low_id], low_begin[… + 1]));
   // empty otherwise, and then restore_history searches the sorted entries.
   std::int64_t first_low_id = 0;
   std::vector<std::uint32_t> low_begin;
-  // The counting sort's output and cursors, swapped with entries; kept, like
+  // The pairs that carry history, and the counting sort's cursors; kept, like
   // entries, for the next rebuild (see SearchScratch).
-  std::vector<Entry> sorted;
+  AlignedVector<std::uint32_t> kept;
   std::vector<std::uint32_t> fill;
 };
 struct Dissipation {
