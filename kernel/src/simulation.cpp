@@ -34,6 +34,18 @@ void require_positive(double value, const char* key, const char* unit) {
   }
 }
 
+// Calls gather(from, to) on the runs of [begin, end) between the indices
+// late[first … last) (ascending, inside the range), which are left out.
+template <class Gather>
+void gather_all_but(std::size_t begin, std::size_t end, const std::vector<std::uint32_t>& late,
+                    std::size_t first, std::size_t last, Gather&& gather) {
+  for (std::size_t m = first; m < last; ++m) {
+    gather(begin, std::size_t{late[m]});
+    begin = std::size_t{late[m]} + 1;
+  }
+  gather(begin, end);
+}
+
 }  // namespace
 
 Simulation::Simulation(const SimulationSettings& settings, MaterialTable materials)
@@ -372,25 +384,32 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
         wall_pass(wall_args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
                   candidates.block_real_end[b]);
       }
+      // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
-      std::size_t q = block.free_begin;  // the block's grains but its late ones
-      for (std::size_t late = late_begin_[b]; late < late_begin_[b + 1]; ++late) {
-        gather_grains(q, late_grains_[late], advance);
-        q = late_grains_[late] + std::size_t{1};
-      }
-      gather_grains(q, block.free_end, advance);
+      gather_all_but(block.free_begin, block.free_end, late_grains_, late_begin_[b],
+                     late_begin_[b + 1],
+                     [&](std::size_t from, std::size_t to) { gather_grains(from, to, advance); });
       gather_seconds += seconds_since(gather_start);
     }
-    slice_gather_seconds_[index] = gather_seconds;
+    // The slice's members but its late ones, now that all its blocks are done
+    // (shear8k, medians of 8 at two threads: 26.1 -> 25.8 ns per grain-step,
+    // against the members all gathered after the pass, on one thread).
+    const auto gather_start = std::chrono::steady_clock::now();
+    gather_all_but(slice.member_begin, slice.member_end, late_members_, late_member_begin_[index],
+                   late_member_begin_[index + 1],
+                   [&](std::size_t from, std::size_t to) { gather_members(from, to); });
+    slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
   });
   const auto rest_start = std::chrono::steady_clock::now();
-  // The rest, once every block is done: the late grains and the members, on
-  // this thread alone. It is little work (on shear8k at two threads 158 grains
-  // and 730 plate spheres), and shared out it took longer than alone, the other
-  // thread's share of sums coming from this one's cache.
+  // The rest, once every block is done: the late grains and members, on this
+  // thread alone. It is little work (on shear8k at two threads 158 grains and
+  // the plate spheres near the other thread's blocks), and shared out it took
+  // longer than alone, the other thread's share of sums coming from this one's
+  // cache.
   for (const std::uint32_t q : late_grains_)
     gather_grains(q, q + std::size_t{1}, advance);
-  gather_members(std::min(free_count_, particles_.size()), particles_.size());
+  for (const std::uint32_t q : late_members_)
+    gather_members(q, q + std::size_t{1});
   kinematics_current_ = false;  // the gather changed velocities
   pair_results_current_ = results == PairResults::keep;
   // The phase split: the slowest slice's gathering inside the pass counts as gather.

@@ -168,22 +168,31 @@ void Simulation::assign_slices() {
   slice_gather_seconds_.assign(threads, 0.0);
 
   // The late grains: those with a cross slot written by a block outside
-  // [their thread's first block, their own block].
-  const auto late = [&](std::size_t q, std::size_t b, const Slice& slice) {
+  // [their thread's first block, their own block]. The late members: those
+  // with one written outside their thread's blocks.
+  const auto written_outside = [&](std::size_t q, std::size_t first_block, std::size_t last_block) {
     for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
       const std::size_t writer = slot_block[pairs_.cross_sums[m] - n];
-      if (writer < slice.block_begin || writer > b) return true;
+      if (writer < first_block || writer > last_block) return true;
     }
     return false;
   };
   late_grains_.clear();
   late_begin_.assign(count + 1, 0);
-  for (const Slice& slice : slices_) {
+  late_members_.clear();
+  late_member_begin_.assign(threads + 1, 0);
+  for (std::size_t t = 0; t < threads; ++t) {
+    const Slice& slice = slices_[t];
     for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
       for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q)
-        if (late(q, b, slice)) late_grains_.push_back(static_cast<std::uint32_t>(q));
+        if (written_outside(q, slice.block_begin, b))
+          late_grains_.push_back(static_cast<std::uint32_t>(q));
       late_begin_[b + 1] = late_grains_.size();
     }
+    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q)
+      if (written_outside(q, slice.block_begin, slice.block_end - 1))
+        late_members_.push_back(static_cast<std::uint32_t>(q));
+    late_member_begin_[t + 1] = late_members_.size();
   }
   assign_wall_candidates();
 }

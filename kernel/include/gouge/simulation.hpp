@@ -266,6 +266,12 @@ class Simulation {
   // Block b's, in index order: late_grains_[late_begin_[b], late_begin_[b + 1]).
   std::vector<std::uint32_t> late_grains_;
   std::vector<std::size_t> late_begin_;
+  // Likewise the rigid members (plate spheres) that a block of another thread
+  // adds to; every other member is gathered by its own thread once its blocks
+  // are done. Slice s's, in index order: late_members_[late_member_begin_[s],
+  // late_member_begin_[s + 1]).
+  std::vector<std::uint32_t> late_members_;
+  std::vector<std::size_t> late_member_begin_;
   std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
