@@ -351,9 +351,11 @@ template <class Real, class Entries>
 // records first as some j, ahead of the sequential run of i, at addresses the
 // hardware prefetcher does not guess. Fetching them this far ahead of i
 // (18 kB) puts them in cache before that first read; once the records no longer
-// fit in cache, the pass waited on those reads (gouge-bench scaling, 16 tiles,
-// one thread, medians of 3: force phase 53.2 -> 34.0 ns per grain-step; no
-// prefetch of the pair arrays themselves, which stream in order, helped).
+// fit in cache, the pass waited on those reads. gouge-bench scaling, 16 tiles,
+// one thread, force phase in ns per grain-step: 53.2 -> 34.0 with 160 records
+// and 54.8 with 64 (medians of 3, four lines a batch); 61.3 -> 38.5 with this
+// setting (medians of 5). Prefetching the pair arrays themselves, which stream
+// in order, did not help.
 inline constexpr std::size_t record_lookahead = 192;
 
 // The records `record_lookahead` beyond particle i, as many cache lines as a
