@@ -18,6 +18,7 @@ add_executable(gouge-unit-tests
   unit/test_energy_budget.cpp
   unit/test_remove.cpp
   unit/test_history_ids.cpp
+  unit/test_step_ahead.cpp
 )
 # The shear8k reference run takes ~15 s; it is an integration test, left out of
 # the sanitizer run (which takes the label "unit").

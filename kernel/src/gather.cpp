@@ -1,8 +1,12 @@
 // Each particle's force and torque: its sum (its pairs in pair order, then the
 // planar walls, both added by the force pass) plus its cross slots in a fixed
 // order; and, for free grains, the second half of velocity Verlet in the same
-// sweep. The order of every sum is fixed by the blocks, so a block's grains
-// give the same bits whether they are gathered inside the force pass or after it.
+// sweep, then the next step's first half (kick and drift) into the grain's
+// record while its values are in registers (Simulation::grains_ahead_). The
+// order of every sum is fixed by the blocks, so a block's grains give the same
+// bits whether they are gathered inside the force pass or after it.
+
+#include <algorithm>
 
 #include "gouge/simulation.hpp"
 #include "half_kick.hpp"
@@ -40,16 +44,38 @@ inline void sum_and_store(const PairList& pairs, ParticleStore& p, std::size_t q
 
 }  // namespace
 
-void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step) {
-  const double half_step = 0.5 * settings_.time_step;
+void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step,
+                               double& largest_move) {
+  const double dt = settings_.time_step;
+  const double half_step = 0.5 * dt;
   ParticleStore& p = particles_;
-  const detail::Kinematics* records = kinematics_.data();  // this pass's: half-step velocities
+  // This pass's records: x(t + dt) and the half-step velocities. Once q is gathered
+  // no pair reads its record again this pass (it is not late), so the next step's
+  // first half can take its place.
+  detail::Kinematics* records = kinematics_.data();
+  double largest = largest_move;  // a local: the stores below may alias the reference
   for (std::size_t q = begin; q < end; ++q) {
     double force[3], torque[3];
     sum_and_store(pairs_, p, q, force, torque);
-    if (finish_step)
-      detail::store_velocities(p, q, detail::half_kick(records[q], half_step, force, torque));
+    if (!finish_step) continue;
+    const detail::Kinematics& record = records[q];
+    const double x = record.position_x, y = record.position_y, z = record.position_z;
+    const double radius = record.radius;
+    const double inverse_mass = record.inverse_mass, inverse_inertia = record.inverse_inertia;
+    const detail::Velocities velocities = detail::half_kick(record, half_step, force, torque);
+    detail::store_velocities(p, q, velocities);
+    p.position_x[q] = x;
+    p.position_y[q] = y;
+    p.position_z[q] = z;
+    // The next step's first half, ahead (integrate.cpp does the same from the store).
+    const detail::Kinematics next = detail::first_half(velocities, x, y, z, radius, inverse_mass,
+                                                       inverse_inertia, dt, force, torque);
+    largest =
+        std::max(largest, detail::squared_move(next.position_x, next.position_y, next.position_z,
+                                               built_x_[q], built_y_[q], built_z_[q]));
+    detail::store_record(records[q], next);
   }
+  largest_move = largest;
 }
 
 void Simulation::gather_members(std::size_t begin, std::size_t end) {

@@ -29,63 +29,68 @@ void Simulation::integrate_first_half() {
     group.displacement += dt * group.velocity;
   }
 
-  // Free grains: v += ½ dt F/m, ω += ½ dt τ/I (into the records), x += dt v. Rigid members
-  // take their group's velocity. Each slice also packs the pair pass's records
-  // (kernel/src/kinematics.hpp) while the values are in registers, and finds its
-  // largest squared displacement since the last build (max is exact, so the
-  // result does not depend on the slicing).
+  // Free grains: v += ½ dt F/m, ω += ½ dt τ/I (into the records), x += dt v, unless the
+  // last step's gather did it ahead (grains_ahead_). Rigid members take their group's
+  // velocity. The records of the pair pass (kernel/src/kinematics.hpp) are packed
+  // while the values are in registers, and the largest squared displacement since
+  // the last build found (max is exact, so the result does not depend on the slicing).
   if (kinematics_.size() != p.size()) kinematics_.resize(p.size());
   detail::Kinematics* records = kinematics_.data();
-  for_each_slice([&](std::size_t index) {
-    const Slice& slice = slices_[index];
-    double largest = 0.0;
-    const auto moved = [&](std::size_t q, double x, double y, double z) {
-      const double dx = x - built_x_[q], dy = y - built_y_[q], dz = z - built_z_[q];
-      const double squared = dx * dx + dy * dy + dz * dz;
-      largest = squared > largest ? squared : largest;
-    };
-    for (std::size_t q = slice.free_begin; q < slice.free_end; ++q) {
-      // Everything is read into locals first: the stores below may alias
-      // any double array as far as the compiler knows.
-      const double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
-      const double torque[3] = {p.torque_x[q], p.torque_y[q], p.torque_z[q]};
-      const detail::Velocities kicked = detail::half_kick(p, q, half_step, force, torque);
-      const double vx = kicked.vx, vy = kicked.vy, vz = kicked.vz;
-      const double x = p.position_x[q] + dt * vx;
-      const double y = p.position_y[q] + dt * vy;
-      const double z = p.position_z[q] + dt * vz;
-      const double radius = p.radius[q];
-      moved(q, x, y, z);
-      p.position_x[q] = x;
-      p.position_y[q] = y;
-      p.position_z[q] = z;
-      // The half-step velocities go to the record only (kinematics.hpp).
-      records[q] = detail::Kinematics{x,         y,         z,         radius,
-                                      vx,        vy,        vz,        p.inverse_mass[q],
-                                      kicked.wx, kicked.wy, kicked.wz, p.inverse_inertia[q]};
-    }
-    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q) {
+  const auto drift_members = [&](std::size_t begin, std::size_t end, double& largest) {
+    for (std::size_t q = begin; q < end; ++q) {
       const Eigen::Vector3d& v = groups_[static_cast<std::size_t>(p.group[q])].velocity;
       const double x = p.position_x[q] + dt * v.x();
       const double y = p.position_y[q] + dt * v.y();
       const double z = p.position_z[q] + dt * v.z();
       const double radius = p.radius[q];
-      moved(q, x, y, z);
+      largest =
+          std::max(largest, detail::squared_move(x, y, z, built_x_[q], built_y_[q], built_z_[q]));
       p.velocity_x[q] = v.x();
       p.velocity_y[q] = v.y();
       p.velocity_z[q] = v.z();
       p.position_x[q] = x;
       p.position_y[q] = y;
       p.position_z[q] = z;
-      records[q] = detail::Kinematics{x,     y,     z,     radius,
-                                      v.x(), v.y(), v.z(), p.inverse_mass[q],
-                                      0.0,   0.0,   0.0,   p.inverse_inertia[q]};
+      detail::store_record(records[q], {x, y, z, radius, v.x(), v.y(), v.z(), p.inverse_mass[q],
+                                        0.0, 0.0, 0.0, p.inverse_inertia[q]});
     }
-    slice_largest_[index] = largest;
-  });
+  };
   double largest = 0.0;
-  for (double value : slice_largest_)
-    largest = value > largest ? value : largest;
+  if (grains_ahead_) {
+    // The last gather did the grains and left their largest moves; the members
+    // alone are too little work to share: a parallel region for them took longer.
+    largest = late_largest_;
+    for (double value : slice_largest_)
+      largest = std::max(largest, value);
+    drift_members(free_count_, p.size(), largest);
+  } else {
+    for_each_slice([&](std::size_t index) {
+      const Slice& slice = slices_[index];
+      double slice_largest = 0.0;
+      for (std::size_t q = slice.free_begin; q < slice.free_end; ++q) {
+        // Everything is read into locals first: the stores below may alias
+        // any double array as far as the compiler knows.
+        const double force[3] = {p.force_x[q], p.force_y[q], p.force_z[q]};
+        const double torque[3] = {p.torque_x[q], p.torque_y[q], p.torque_z[q]};
+        const detail::Kinematics record = detail::first_half(
+            detail::stored_velocities(p, q), p.position_x[q], p.position_y[q], p.position_z[q],
+            p.radius[q], p.inverse_mass[q], p.inverse_inertia[q], dt, force, torque);
+        slice_largest =
+            std::max(slice_largest,
+                     detail::squared_move(record.position_x, record.position_y, record.position_z,
+                                          built_x_[q], built_y_[q], built_z_[q]));
+        p.position_x[q] = record.position_x;
+        p.position_y[q] = record.position_y;
+        p.position_z[q] = record.position_z;
+        // The half-step velocities go to the record only (kinematics.hpp).
+        detail::store_record(records[q], record);
+      }
+      drift_members(slice.member_begin, slice.member_end, slice_largest);
+      slice_largest_[index] = slice_largest;
+    });
+    for (double value : slice_largest_)
+      largest = std::max(largest, value);
+  }
   kinematics_current_ = true;
   const double half_skin = 0.5 * settings_.skin;
   if (largest > half_skin * half_skin) rebuild_due_ = true;

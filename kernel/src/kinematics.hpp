@@ -8,7 +8,9 @@
 // velocities: the first half-kick writes them here only, and the gather
 // finishes the kick from here into the store (Simulation::rebuild copies them
 // back first if it runs in between), which saves the store's velocity arrays
-// one write per step.
+// one write per step. Between steps a grain's record usually holds the next
+// step's first half already (Simulation::grains_ahead_): the gather did it
+// while the grain's force and velocities were in registers.
 
 #include "gouge/aligned.hpp"
 
@@ -22,5 +24,23 @@ struct alignas(32) Kinematics {
   double inverse_inertia;                             // 1/(kg m²)
 };
 static_assert(sizeof(Kinematics) == 96);
+
+// Stores a record computed in registers field by field: an aggregate copy
+// (`records[q] = record`) went through the stack, whose wide loads of narrow
+// stores stall store forwarding.
+inline void store_record(Kinematics& to, const Kinematics& from) {
+  to.position_x = from.position_x;
+  to.position_y = from.position_y;
+  to.position_z = from.position_z;
+  to.radius = from.radius;
+  to.velocity_x = from.velocity_x;
+  to.velocity_y = from.velocity_y;
+  to.velocity_z = from.velocity_z;
+  to.inverse_mass = from.inverse_mass;
+  to.spin_x = from.spin_x;
+  to.spin_y = from.spin_y;
+  to.spin_z = from.spin_z;
+  to.inverse_inertia = from.inverse_inertia;
+}
 
 }  // namespace gouge::detail

@@ -227,7 +227,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   chunk_begin.assign(chunks + 1, 0);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
     chunk_begin[chunk + 1] = chunk_begin[chunk] + found[chunk].count;
-  pairs.resize(chunk_begin[chunks]);
+  pairs.resize(chunk_begin[chunks], last_particle(n));
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
     const SearchScratch::ChunkPairs& mine = found[chunk];
     const auto at = static_cast<std::ptrdiff_t>(chunk_begin[chunk]);

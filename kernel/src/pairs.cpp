@@ -2,7 +2,7 @@
 
 namespace gouge {
 
-void PairList::resize(std::size_t real_count) {
+void PairList::resize(std::size_t real_count, std::int32_t padding_particle) {
   count = real_count;
   const std::size_t padded = (real_count + pair_padding - 1) / pair_padding * pair_padding;
   for (auto* array : {&first, &second})
@@ -15,11 +15,16 @@ void PairList::resize(std::size_t real_count) {
   }
   assign_with_room(results, padded, PairResult{});
   assign_with_room(radius_sum, padded, 0.0);
-  // Padding entries pair particle 0 with its image 1e100 m away, so
+  // Padding entries pair a particle with its image 1e100 m away, so
   // d² < (r_i + r_j)² never holds, everything stays finite, and they
-  // contribute nothing.
-  for (std::size_t k = real_count; k < padded; ++k)
+  // contribute nothing. The particle is the last one, which belongs to the last
+  // block, the one that holds the padding: no other thread rewrites its record
+  // while the padding reads it (Simulation::gather_grains does the next step's
+  // first half into a grain's record during the pass).
+  for (std::size_t k = real_count; k < padded; ++k) {
+    first[k] = second[k] = padding_particle;
     shift_x[k] = padding_shift;
+  }
 }
 
 }  // namespace gouge

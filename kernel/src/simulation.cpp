@@ -79,6 +79,7 @@ void Simulation::set_threads(int threads) {
     throw std::invalid_argument("threads = " + std::to_string(threads) +
                                 " is out of range; allowed: >= 0");
   threads_ = threads == 0 ? tbb::info::default_concurrency() : threads;
+  grains_ahead_ = false;  // their largest moves are kept per slice
   arena_ = std::make_unique<ThreadArena>(threads_);
   assign_slices();
 }
@@ -96,6 +97,7 @@ void Simulation::set_force_kernel(ForceKernel kernel) {
 void Simulation::set_time_step(double time_step) {
   require_positive(time_step, "time_step", "s");
   settings_.time_step = time_step;
+  grains_ahead_ = false;  // done ahead with the old one
 }
 
 std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
@@ -219,17 +221,25 @@ void Simulation::invalidate() {
   rebuild_due_ = true;
   forces_due_ = true;
   kinematics_current_ = false;
+  grains_ahead_ = false;
 }
 
 void Simulation::rebuild() {
   const auto start = std::chrono::steady_clock::now();
   if (kinematics_current_) {
     // Between the two half-kicks: the free grains' half-step velocities are
-    // in the records only (kinematics.hpp), and the store is about to be
+    // in the records only (kinematics.hpp), and their positions too when the
+    // last gather did their first half ahead; the store is about to be
     // reordered and the records packed again from it.
-    for (std::size_t q = 0; q < std::min(free_count_, kinematics_.size()); ++q)
-      detail::store_velocities(particles_, q, detail::record_velocities(kinematics_[q]));
+    for (std::size_t q = 0; q < std::min(free_count_, kinematics_.size()); ++q) {
+      const detail::Kinematics& record = kinematics_[q];
+      detail::store_velocities(particles_, q, detail::record_velocities(record));
+      particles_.position_x[q] = record.position_x;
+      particles_.position_y[q] = record.position_y;
+      particles_.position_z[q] = record.position_z;
+    }
   }
+  grains_ahead_ = false;  // particles are reordered
   run_in_arena([&] {
     detail::require_unique_ids(particles_);
     detail::SavedHistory& history = rebuild_scratch_->history;
@@ -373,6 +383,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   for_each_slice([&](std::size_t index) {
     const Slice& slice = slices_[index];
     double gather_seconds = 0.0;
+    double largest_move = 0.0;  // m², of its grains' next positions
     for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
       const Slice& block = blocks_[b];
       zero(block.free_begin, block.free_end);
@@ -387,8 +398,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
       // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
       gather_all_but(block.free_begin, block.free_end, late_grains_, late_begin_[b],
-                     late_begin_[b + 1],
-                     [&](std::size_t from, std::size_t to) { gather_grains(from, to, advance); });
+                     late_begin_[b + 1], [&](std::size_t from, std::size_t to) {
+                       gather_grains(from, to, advance, largest_move);
+                     });
       gather_seconds += seconds_since(gather_start);
     }
     // The slice's members but its late ones, now that all its blocks are done
@@ -399,6 +411,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                    late_member_begin_[index + 1],
                    [&](std::size_t from, std::size_t to) { gather_members(from, to); });
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
+    slice_largest_[index] = largest_move;
   });
   const auto rest_start = std::chrono::steady_clock::now();
   // The rest, once every block is done: the late grains and members, on this
@@ -406,11 +419,13 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // the plate spheres near the other thread's blocks), and shared out it took
   // longer than alone, the other thread's share of sums coming from this one's
   // cache.
+  late_largest_ = 0.0;
   for (const std::uint32_t q : late_grains_)
-    gather_grains(q, q + std::size_t{1}, advance);
+    gather_grains(q, q + std::size_t{1}, advance, late_largest_);
   for (const std::uint32_t q : late_members_)
     gather_members(q, q + std::size_t{1});
   kinematics_current_ = false;  // the gather changed velocities
+  grains_ahead_ = advance;      // and, after a step, did the grains' next first half
   pair_results_current_ = results == PairResults::keep;
   // The phase split: the slowest slice's gathering inside the pass counts as gather.
   double gather_in_pass = 0.0;

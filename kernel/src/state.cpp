@@ -140,7 +140,7 @@ void Simulation::restore_state(const KernelState& state) {
   free_count_ = static_cast<std::size_t>(std::count_if(
       particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
 
-  pairs_.resize(count);
+  pairs_.resize(count, last_particle(particles_.size()));
   std::copy(state.pair_first.begin(), state.pair_first.end(), pairs_.first.begin());
   std::copy(state.pair_second.begin(), state.pair_second.end(), pairs_.second.begin());
   std::copy(state.pair_shift_x.begin(), state.pair_shift_x.end(), pairs_.shift_x.begin());
@@ -174,6 +174,7 @@ void Simulation::restore_state(const KernelState& state) {
   rebuild_due_ = state.rebuild_due;
   forces_due_ = state.forces_due;
   kinematics_current_ = false;
+  grains_ahead_ = false;
   pair_results_current_ = false;  // not saved: the next force pass writes them
 }
 

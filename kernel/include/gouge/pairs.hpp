@@ -38,6 +38,11 @@ struct alignas(64) ParticleSum {
   double unused[2];
 };
 
+// The index padding entries refer to: the last of n particles (0 when there are none).
+inline std::int32_t last_particle(std::size_t n) {
+  return n == 0 ? 0 : static_cast<std::int32_t>(n - 1);
+}
+
 struct PairList {
   std::size_t count = 0;  // real pairs; arrays are padded beyond it
   // Particle indices i < j; 32 bits, which the pair pass streams every step.
@@ -83,7 +88,9 @@ struct PairList {
   AlignedVector<std::uint32_t> gather_begin, gather_entries;
 
   std::size_t padded_count() const { return first.size(); }
-  void resize(std::size_t real_count);  // allocates padded arrays, resets the padding
+  // Allocates padded arrays and resets the padding, which pairs padding_particle
+  // with a far image of itself (the last particle: see pairs.cpp).
+  void resize(std::size_t real_count, std::int32_t padding_particle);
 };
 
 // The free grains that may touch one planar wall before the next rebuild: at

@@ -135,8 +135,12 @@ class Simulation {
   KernelState save_state() const;
   void restore_state(const KernelState& state);
 
-  // State.
-  ParticleStore& particles() { return particles_; }
+  // State. The writable store is taken as edited: the next step integrates from
+  // it rather than from what the last step's gather did ahead (grains_ahead_).
+  ParticleStore& particles() {
+    grains_ahead_ = false;
+    return particles_;
+  }
   const ParticleStore& particles() const { return particles_; }
   const PairList& pairs() const { return pairs_; }
   std::vector<PlanarWall>& walls() { return walls_; }
@@ -202,9 +206,11 @@ class Simulation {
   // normal since the last build, so that its candidates may miss a grain.
   bool walls_moved() const;
   void assign_wall_candidates();
-  // Gathers free grains [begin, end) (kernel/src/gather.cpp), with the second
-  // half-kick when the step finishes; members take only their forces.
-  void gather_grains(std::size_t begin, std::size_t end, bool finish_step);
+  // Gathers free grains [begin, end) (kernel/src/gather.cpp). When the step
+  // finishes: the second half-kick, then the next step's first half into the
+  // records, raising largest_move to their largest squared move since the
+  // build. Members take only their forces.
+  void gather_grains(std::size_t begin, std::size_t end, bool finish_step, double& largest_move);
   void gather_members(std::size_t begin, std::size_t end);
   void update_groups_after_forces(bool finish_step);
   template <class Body>
@@ -237,6 +243,13 @@ class Simulation {
   // What the pair pass reads of each particle, packed every step (kernel/src/kinematics.hpp).
   AlignedVector<detail::Kinematics> kinematics_;
   bool kinematics_current_ = false;  // whether kinematics_ matches the particle arrays
+  // Whether the last step's gather did the free grains' first half of this
+  // step ahead: their records hold x(t + dt) and the half-step velocities, and
+  // slice_largest_ and late_largest_ their largest move. The store stays as the
+  // step left it. Anything that may change the grains, the time step or the
+  // slices clears it, and the next step integrates from the store (the same bits).
+  bool grains_ahead_ = false;
+  double late_largest_ = 0.0;  // m², ahead: of the late grains
   bool rebuild_due_ = true;
   bool pair_results_current_ = false;
   bool forces_due_ = true;
