@@ -3,6 +3,7 @@
 add_library(gouge_kernel STATIC
   src/coefficients.cpp
   src/gather.cpp
+  src/gather_avx512.cpp
   src/integrate.cpp
   src/material.cpp
   src/neighbour.cpp
@@ -39,11 +40,11 @@ target_compile_options(gouge_kernel PRIVATE -fno-math-errno -fno-trapping-math -
 if(NOT GOUGE_NATIVE)
   set_source_files_properties(src/pair_pass_sse4_2.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2")
   set_source_files_properties(src/pair_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(src/pair_pass_avx512.cpp PROPERTIES
+  set_source_files_properties(src/pair_pass_avx512.cpp src/gather_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512cd;-mavx512bw;-mavx512vl;-mfma")
 endif()
 # GCC 12 warns inside its own avx512fintrin.h (_mm512_undefined_pd; GCC bug 105593).
-set_property(SOURCE src/pair_pass_avx512.cpp APPEND PROPERTY COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+set_property(SOURCE src/pair_pass_avx512.cpp src/gather_avx512.cpp APPEND PROPERTY COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
 
 install(TARGETS gouge_kernel EXPORT gougeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

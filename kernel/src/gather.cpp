@@ -2,12 +2,14 @@
 // planar walls, both added by the force pass) plus its cross slots in a fixed
 // order; and, for free grains, the second half of velocity Verlet in the same
 // sweep, then the next step's first half (kick and drift) into the grain's
-// record while its values are in registers (Simulation::grains_ahead_). The
-// order of every sum is fixed by the blocks, so a block's grains give the same
-// bits whether they are gathered inside the force pass or after it.
+// record while its values are in registers (Simulation::grains_ahead_,
+// gather_ahead.hpp). The order of every sum is fixed by the blocks, so a
+// block's grains give the same bits whether they are gathered inside the force
+// pass or after it.
 
 #include <algorithm>
 
+#include "gather_ahead.hpp"
 #include "gouge/simulation.hpp"
 #include "half_kick.hpp"
 
@@ -17,14 +19,15 @@ namespace {
 
 // Particle q's force and torque: its own sum, then its cross slots (pairs of
 // other blocks) in slot order (PairList::first_sum), stored.
-inline void sum_and_store(const PairList& pairs, ParticleStore& p, std::size_t q, double force[3],
+inline void sum_and_store(const ParticleSum* sums, const std::uint32_t* cross_begin,
+                          const std::uint32_t* cross_sums, double* const force_out[3],
+                          double* const torque_out[3], std::size_t q, double force[3],
                           double torque[3]) {
-  const ParticleSum* sums = pairs.sums.data();
   const ParticleSum& own = sums[q];
   double fx = own.force_x, fy = own.force_y, fz = own.force_z;
   double tx = own.torque_x, ty = own.torque_y, tz = own.torque_z;
-  for (std::uint32_t m = pairs.cross_begin[q]; m < pairs.cross_begin[q + 1]; ++m) {
-    const ParticleSum& cross = sums[pairs.cross_sums[m]];
+  for (std::uint32_t m = cross_begin[q]; m < cross_begin[q + 1]; ++m) {
+    const ParticleSum& cross = sums[cross_sums[m]];
     fx += cross.force_x;
     fy += cross.force_y;
     fz += cross.force_z;
@@ -34,56 +37,82 @@ inline void sum_and_store(const PairList& pairs, ParticleStore& p, std::size_t q
   }
   force[0] = fx, force[1] = fy, force[2] = fz;
   torque[0] = tx, torque[1] = ty, torque[2] = tz;
-  p.force_x[q] = fx;
-  p.force_y[q] = fy;
-  p.force_z[q] = fz;
-  p.torque_x[q] = tx;
-  p.torque_y[q] = ty;
-  p.torque_z[q] = tz;
+  for (int axis = 0; axis < 3; ++axis) {
+    force_out[axis][q] = force[axis];
+    torque_out[axis][q] = torque[axis];
+  }
 }
 
 }  // namespace
 
-void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step,
-                               double& largest_move) {
-  const double dt = settings_.time_step;
+namespace detail {
+
+double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::size_t end,
+                           double largest) {
+  const double dt = a.time_step;
   const double half_step = 0.5 * dt;
-  ParticleStore& p = particles_;
-  // This pass's records: x(t + dt) and the half-step velocities. Once q is gathered
-  // no pair reads its record again this pass (it is not late), so the next step's
-  // first half can take its place.
-  detail::Kinematics* records = kinematics_.data();
-  double largest = largest_move;  // a local: the stores below may alias the reference
   for (std::size_t q = begin; q < end; ++q) {
     double force[3], torque[3];
-    sum_and_store(pairs_, p, q, force, torque);
-    if (!finish_step) continue;
-    const detail::Kinematics& record = records[q];
+    sum_and_store(a.sums, a.cross_begin, a.cross_sums, a.force, a.torque, q, force, torque);
+    // This pass's record: x(t + dt) and the half-step velocities. Once q is
+    // gathered no pair reads its record again this pass (it is not late), so
+    // the next step's first half can take its place.
+    const Kinematics& record = a.records[q];
     const double x = record.position_x, y = record.position_y, z = record.position_z;
     const double radius = record.radius;
     const double inverse_mass = record.inverse_mass, inverse_inertia = record.inverse_inertia;
-    const detail::Velocities velocities = detail::half_kick(record, half_step, force, torque);
-    detail::store_velocities(p, q, velocities);
-    p.position_x[q] = x;
-    p.position_y[q] = y;
-    p.position_z[q] = z;
+    const Velocities v = half_kick(record, half_step, force, torque);
+    a.velocity[0][q] = v.vx, a.velocity[1][q] = v.vy, a.velocity[2][q] = v.vz;
+    a.spin[0][q] = v.wx, a.spin[1][q] = v.wy, a.spin[2][q] = v.wz;
+    a.position[0][q] = x, a.position[1][q] = y, a.position[2][q] = z;
     // The next step's first half, ahead (integrate.cpp does the same from the store).
-    const detail::Kinematics next = detail::first_half(velocities, x, y, z, radius, inverse_mass,
-                                                       inverse_inertia, dt, force, torque);
-    largest =
-        std::max(largest, detail::squared_move(next.position_x, next.position_y, next.position_z,
-                                               built_x_[q], built_y_[q], built_z_[q]));
-    detail::store_record(records[q], next);
+    const Kinematics next =
+        first_half(v, x, y, z, radius, inverse_mass, inverse_inertia, dt, force, torque);
+    largest = std::max(largest, squared_move(next.position_x, next.position_y, next.position_z,
+                                             a.built[0][q], a.built[1][q], a.built[2][q]));
+    store_record(a.records[q], next);
   }
-  largest_move = largest;
+  return largest;
+}
+
+}  // namespace detail
+
+void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step,
+                               double& largest_move) {
+  ParticleStore& p = particles_;
+  double* const force[3] = {p.force_x.data(), p.force_y.data(), p.force_z.data()};
+  double* const torque[3] = {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()};
+  if (!finish_step) {
+    double f[3], t[3];
+    for (std::size_t q = begin; q < end; ++q)
+      sum_and_store(pairs_.sums.data(), pairs_.cross_begin.data(), pairs_.cross_sums.data(), force,
+                    torque, q, f, t);
+    return;
+  }
+  const detail::GatherArguments args{
+      pairs_.sums.data(),
+      pairs_.cross_begin.data(),
+      pairs_.cross_sums.data(),
+      {force[0], force[1], force[2]},
+      {torque[0], torque[1], torque[2]},
+      {p.velocity_x.data(), p.velocity_y.data(), p.velocity_z.data()},
+      {p.angular_velocity_x.data(), p.angular_velocity_y.data(), p.angular_velocity_z.data()},
+      {p.position_x.data(), p.position_y.data(), p.position_z.data()},
+      {built_x_.data(), built_y_.data(), built_z_.data()},
+      kinematics_.data(),
+      settings_.time_step};
+  largest_move = detail::gather_ahead_function(kernel_)(args, begin, end, largest_move);
 }
 
 void Simulation::gather_members(std::size_t begin, std::size_t end) {
   // Rigid members take only their forces, which their groups sum.
-  for (std::size_t q = begin; q < end; ++q) {
-    double force[3], torque[3];
-    sum_and_store(pairs_, particles_, q, force, torque);
-  }
+  ParticleStore& p = particles_;
+  double* const force[3] = {p.force_x.data(), p.force_y.data(), p.force_z.data()};
+  double* const torque[3] = {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()};
+  double f[3], t[3];
+  for (std::size_t q = begin; q < end; ++q)
+    sum_and_store(pairs_.sums.data(), pairs_.cross_begin.data(), pairs_.cross_sums.data(), force,
+                  torque, q, f, t);
 }
 
 }  // namespace gouge

@@ -12,6 +12,8 @@
 
 #if defined(GOUGE_PAIR_PASS_SIMD)
 #include <xsimd/xsimd.hpp>
+
+#include "transpose_avx512.hpp"
 #endif
 
 namespace gouge::detail {
@@ -150,28 +152,15 @@ template <class Real>
 #endif
 
 #if defined(__AVX512F__)
-// One quarter of eight records (four doubles each, rows r0 … r7) to four
-// columns of eight lanes. Two rows per register, paired (r0, r2), (r1, r3),
-// (r4, r6), (r5, r7) so that the unpacks and 128-bit shuffles below leave the
-// lanes in order: 8 shuffles and 4 inserts per quarter, against 20 shuffles
-// for two four-record transposes joined (gouge-bench shear8k, medians of 5 in
-// one run: force phase 27.5 -> 25.6 ns per grain-step at one thread; same bits).
+// One quarter of eight records to four columns of eight lanes (transpose_avx512.hpp).
 [[gnu::always_inline]] inline void load_eight_quarters(const Kinematics* records,
                                                        const std::int32_t* index, int quarter,
                                                        __m512d* columns) {
-  const auto rows = [&](int low, int high) {
-    return _mm512_insertf64x4(_mm512_castpd256_pd512(record_quarter(records, index, low, quarter)),
-                              record_quarter(records, index, high, quarter), 1);
-  };
-  const __m512d r02 = rows(0, 2), r13 = rows(1, 3), r46 = rows(4, 6), r57 = rows(5, 7);
-  // Fields a, c (unpacklo) and b, d (unpackhi) of lanes (0, 1 | 2, 3) and (4, 5 | 6, 7).
-  const __m512d ac_low = _mm512_unpacklo_pd(r02, r13), bd_low = _mm512_unpackhi_pd(r02, r13);
-  const __m512d ac_high = _mm512_unpacklo_pd(r46, r57), bd_high = _mm512_unpackhi_pd(r46, r57);
-  // 128-bit pieces 0, 2 hold field a (or b), pieces 1, 3 field c (or d).
-  columns[0] = _mm512_shuffle_f64x2(ac_low, ac_high, 0x88);
-  columns[1] = _mm512_shuffle_f64x2(bd_low, bd_high, 0x88);
-  columns[2] = _mm512_shuffle_f64x2(ac_low, ac_high, 0xDD);
-  columns[3] = _mm512_shuffle_f64x2(bd_low, bd_high, 0xDD);
+  rows_to_columns(
+      [&](int lane) {
+        return reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter;
+      },
+      columns);
 }
 
 template <class Real>

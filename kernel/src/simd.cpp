@@ -4,6 +4,7 @@
 
 #include <xsimd/xsimd.hpp>
 
+#include "gather_ahead.hpp"
 #include "pair_pass.hpp"
 #include "wall_pass.hpp"
 
@@ -94,6 +95,12 @@ PairPassFunction pair_pass_function(ForceKernel kernel) {
 
 WallPassFunction wall_pass_function(ForceKernel kernel) {
   return for_kernel(kernel, wall_pass_scalar, wall_pass_sse4_2, wall_pass_avx2, wall_pass_avx512);
+}
+
+// SSE4.2 and AVX2 take the scalar gather: only an AVX-512 one is written.
+GatherAheadFunction gather_ahead_function(ForceKernel kernel) {
+  return for_kernel(kernel, gather_ahead_scalar, gather_ahead_scalar, gather_ahead_scalar,
+                    gather_ahead_avx512);
 }
 }  // namespace detail
 

@@ -3,6 +3,8 @@
 // a user can see:
 //  - a step that integrates from the particle store (as after any write access
 //    to it) gives the same bits as one that starts from what the gather did ahead;
+//  - every force kernel's gather (AVX-512 has its own, gather_avx512.cpp) gives
+//    the scalar kernel's bits, step after step;
 //  - edits between steps (a velocity, a position, the time step) take effect in
 //    the next step exactly, against x' = x + dt v for a grain in free flight.
 
@@ -28,6 +30,26 @@ TEST(StepAhead, IntegratingFromTheStoreGivesTheSameBits) {
   EXPECT_GT(ahead->phase_times().rebuilds, 3);
   EXPECT_GT(ahead->contact_count(), 2000);
   expect_bitwise_equal(*ahead, *from_store);
+}
+
+// The SIMD kernels compute the scalar reference's operations lane for lane (no
+// FMA contraction), the gather's kicks and drift included; 400 steps at two
+// threads, so with batches that hold cross slots, late grains and rebuilds.
+TEST(StepAhead, EveryForceKernelGivesTheScalarKernelsBits) {
+  auto reference = sheared_packing(2);
+  reference->set_force_kernel(ForceKernel::scalar);
+  reference->run(400);
+  int compared = 0;
+  for (ForceKernel kernel : {ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
+    if (!force_kernel_available(kernel)) continue;
+    SCOPED_TRACE(force_kernel_name(kernel));
+    auto sim = sheared_packing(2);
+    sim->set_force_kernel(kernel);
+    sim->run(400);
+    expect_bitwise_equal(*reference, *sim);
+    ++compared;
+  }
+  if (compared == 0) GTEST_SKIP() << "no SIMD kernel runs on this processor";
 }
 
 class FreeFlight : public ::testing::Test {
