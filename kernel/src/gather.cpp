@@ -77,35 +77,22 @@ double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::siz
 
 }  // namespace detail
 
-void Simulation::gather_grains(std::size_t begin, std::size_t end, bool finish_step,
-                               double& largest_move) {
+detail::GatherArguments Simulation::gather_arguments() {
   ParticleStore& p = particles_;
-  double* const force[3] = {p.force_x.data(), p.force_y.data(), p.force_z.data()};
-  double* const torque[3] = {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()};
-  if (!finish_step) {
-    double f[3], t[3];
-    for (std::size_t q = begin; q < end; ++q)
-      sum_and_store(pairs_.sums.data(), pairs_.cross_begin.data(), pairs_.cross_sums.data(), force,
-                    torque, q, f, t);
-    return;
-  }
-  const detail::GatherArguments args{
-      pairs_.sums.data(),
-      pairs_.cross_begin.data(),
-      pairs_.cross_sums.data(),
-      {force[0], force[1], force[2]},
-      {torque[0], torque[1], torque[2]},
-      {p.velocity_x.data(), p.velocity_y.data(), p.velocity_z.data()},
-      {p.angular_velocity_x.data(), p.angular_velocity_y.data(), p.angular_velocity_z.data()},
-      {p.position_x.data(), p.position_y.data(), p.position_z.data()},
-      {built_x_.data(), built_y_.data(), built_z_.data()},
-      kinematics_.data(),
-      settings_.time_step};
-  largest_move = detail::gather_ahead_function(kernel_)(args, begin, end, largest_move);
+  return {pairs_.sums.data(),
+          pairs_.cross_begin.data(),
+          pairs_.cross_sums.data(),
+          {p.force_x.data(), p.force_y.data(), p.force_z.data()},
+          {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()},
+          {p.velocity_x.data(), p.velocity_y.data(), p.velocity_z.data()},
+          {p.angular_velocity_x.data(), p.angular_velocity_y.data(), p.angular_velocity_z.data()},
+          {p.position_x.data(), p.position_y.data(), p.position_z.data()},
+          {built_x_.data(), built_y_.data(), built_z_.data()},
+          kinematics_.data(),
+          settings_.time_step};
 }
 
-void Simulation::gather_members(std::size_t begin, std::size_t end) {
-  // Rigid members take only their forces, which their groups sum.
+void Simulation::gather_forces(std::size_t begin, std::size_t end) {
   ParticleStore& p = particles_;
   double* const force[3] = {p.force_x.data(), p.force_y.data(), p.force_z.data()};
   double* const torque[3] = {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()};

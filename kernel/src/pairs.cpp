@@ -19,8 +19,8 @@ void PairList::resize(std::size_t real_count, std::int32_t padding_particle) {
   // d² < (r_i + r_j)² never holds, everything stays finite, and they
   // contribute nothing. The particle is the last one, which belongs to the last
   // block, the one that holds the padding: no other thread rewrites its record
-  // while the padding reads it (Simulation::gather_grains does the next step's
-  // first half into a grain's record during the pass).
+  // while the padding reads it (the gather does the next step's first half
+  // into a grain's record during the pass, gather_ahead.hpp).
   for (std::size_t k = real_count; k < padded; ++k) {
     first[k] = second[k] = padding_particle;
     shift_x[k] = padding_shift;

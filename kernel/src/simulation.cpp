@@ -11,6 +11,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
+#include "gather_ahead.hpp"
 #include "gouge/coefficients.hpp"
 #include "half_kick.hpp"
 #include "kinematics.hpp"
@@ -374,6 +375,16 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                                     p.field(last[2]).data()};
   }
   const detail::WallPassFunction wall_pass = detail::wall_pass_function(kernel_);
+  // A run of free grains: their forces, and when the step finishes, its end and
+  // the next step's first half (gather_ahead.hpp), raising `largest` to their moves.
+  const detail::GatherArguments gather_args = gather_arguments();
+  const detail::GatherAheadFunction gather_ahead = detail::gather_ahead_function(kernel_);
+  const auto gather_grains = [&](std::size_t from, std::size_t to, double& largest) {
+    if (advance)
+      largest = gather_ahead(gather_args, from, to, largest);
+    else
+      gather_forces(from, to);
+  };
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
@@ -397,10 +408,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
       }
       // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
-      gather_all_but(block.free_begin, block.free_end, late_grains_, late_begin_[b],
-                     late_begin_[b + 1], [&](std::size_t from, std::size_t to) {
-                       gather_grains(from, to, advance, largest_move);
-                     });
+      gather_all_but(
+          block.free_begin, block.free_end, late_grains_, late_begin_[b], late_begin_[b + 1],
+          [&](std::size_t from, std::size_t to) { gather_grains(from, to, largest_move); });
       gather_seconds += seconds_since(gather_start);
     }
     // The slice's members but its late ones, now that all its blocks are done
@@ -409,7 +419,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     const auto gather_start = std::chrono::steady_clock::now();
     gather_all_but(slice.member_begin, slice.member_end, late_members_, late_member_begin_[index],
                    late_member_begin_[index + 1],
-                   [&](std::size_t from, std::size_t to) { gather_members(from, to); });
+                   [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
   });
@@ -421,9 +431,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // cache.
   late_largest_ = 0.0;
   for (const std::uint32_t q : late_grains_)
-    gather_grains(q, q + std::size_t{1}, advance, late_largest_);
+    gather_grains(q, q + std::size_t{1}, late_largest_);
   for (const std::uint32_t q : late_members_)
-    gather_members(q, q + std::size_t{1});
+    gather_forces(q, q + std::size_t{1});
   kinematics_current_ = false;  // the gather changed velocities
   grains_ahead_ = advance;      // and, after a step, did the grains' next first half
   pair_results_current_ = results == PairResults::keep;

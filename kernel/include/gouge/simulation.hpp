@@ -31,8 +31,9 @@
 namespace gouge {
 
 namespace detail {
-struct Kinematics;      // kernel/src/kinematics.hpp
-struct RebuildScratch;  // kernel/src/neighbour.hpp
+struct Kinematics;       // kernel/src/kinematics.hpp
+struct RebuildScratch;   // kernel/src/neighbour.hpp
+struct GatherArguments;  // kernel/src/gather_ahead.hpp
 }  // namespace detail
 
 // Planar walls a simulation may have (a small fixed number keeps the per-step
@@ -206,12 +207,12 @@ class Simulation {
   // normal since the last build, so that its candidates may miss a grain.
   bool walls_moved() const;
   void assign_wall_candidates();
-  // Gathers free grains [begin, end) (kernel/src/gather.cpp). When the step
-  // finishes: the second half-kick, then the next step's first half into the
-  // records, raising largest_move to their largest squared move since the
-  // build. Members take only their forces.
-  void gather_grains(std::size_t begin, std::size_t end, bool finish_step, double& largest_move);
-  void gather_members(std::size_t begin, std::size_t end);
+  // What the gather that finishes a step reads and writes (kernel/src/gather_ahead.hpp),
+  // valid for one force pass.
+  detail::GatherArguments gather_arguments();
+  // Only the forces and torques of particles [begin, end) (kernel/src/gather.cpp):
+  // rigid members, and free grains in a force pass that does not finish a step.
+  void gather_forces(std::size_t begin, std::size_t end);
   void update_groups_after_forces(bool finish_step);
   template <class Body>
   void run_in_arena(Body&& body);
