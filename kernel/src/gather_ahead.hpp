@@ -18,7 +18,7 @@ namespace gouge::detail {
 
 // Raw arrays only: the AVX-512 unit sees no container code compiled for it.
 struct GatherArguments {
-  const ParticleSum* sums;           // PairList::sums
+  ParticleSum* sums;                 // PairList::sums (the AVX-512 gather folds cross slots in)
   const std::uint32_t* cross_begin;  // PairList::cross_begin
   const std::uint32_t* cross_sums;   // PairList::cross_sums
   double* force[3];                  // N, stored

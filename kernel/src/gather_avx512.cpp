@@ -2,8 +2,8 @@
 // eight grains at a time in AVX-512 registers: their sums and records
 // transposed to columns, the kicks and drift as in half_kick.hpp, operation
 // for operation (no FMA contraction, so the same bits as the scalar gather),
-// then the records transposed back. A batch with a cross slot, and the tail,
-// go the scalar way. This file is compiled with AVX-512 enabled.
+// then the records transposed back; a grain's cross slots are folded into
+// its own sum first. The tail goes the scalar way. This file is compiled with AVX-512 enabled.
 
 #include <immintrin.h>
 
@@ -23,10 +23,22 @@ double gather_ahead_avx512(const GatherArguments& a, std::size_t begin, std::siz
   __m512d largest_lanes = _mm512_setzero_pd();  // m², squared moves are ≥ 0
   std::size_t q = begin;
   for (; q + width <= end; q += width) {
-    // cross_begin is a prefix sum: equal ends mean no grain of the batch has a cross slot.
+    // cross_begin is a prefix sum: equal ends mean no grain of the batch has
+    // a cross slot. A grain that has folds them into its own sum first, whole
+    // rows in slot order, which adds each component in the scalar gather's
+    // order (against the batch the scalar way: gouge-bench shear8k in one
+    // process, rounds of 200 steps alternating, median ratio of 20 pairs:
+    // 0.983 at one thread, 0.995 at two).
     if (a.cross_begin[q + width] != a.cross_begin[q]) {
-      largest = gather_ahead_scalar(a, q, q + width, largest);
-      continue;
+      for (std::size_t lane = 0; lane < width; ++lane) {
+        const std::uint32_t first = a.cross_begin[q + lane], last = a.cross_begin[q + lane + 1];
+        if (first == last) continue;
+        double* own = &a.sums[q + lane].force_x;
+        __m512d row = _mm512_load_pd(own);
+        for (std::uint32_t m = first; m < last; ++m)
+          row = _mm512_add_pd(row, _mm512_load_pd(&a.sums[a.cross_sums[m]].force_x));
+        _mm512_store_pd(own, row);
+      }
     }
     // Sums: force x, y, z, torque x | torque y, z (and two unused) per lane.
     __m512d sum[8];

@@ -33,21 +33,26 @@ TEST(StepAhead, IntegratingFromTheStoreGivesTheSameBits) {
 }
 
 // The SIMD kernels compute the scalar reference's operations lane for lane (no
-// FMA contraction), the gather's kicks and drift included; 400 steps at two
-// threads, so with batches that hold cross slots, late grains and rebuilds.
+// FMA contraction), the gather's kicks and drift included; 400 steps with
+// rebuilds, at one thread, where the grains with cross slots are gathered in
+// SIMD batches (their slots folded into their own sums, gather_avx512.cpp),
+// and at two, where those of the second thread are late grains.
 TEST(StepAhead, EveryForceKernelGivesTheScalarKernelsBits) {
-  auto reference = sheared_packing(2);
-  reference->set_force_kernel(ForceKernel::scalar);
-  reference->run(400);
   int compared = 0;
-  for (ForceKernel kernel : {ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
-    if (!force_kernel_available(kernel)) continue;
-    SCOPED_TRACE(force_kernel_name(kernel));
-    auto sim = sheared_packing(2);
-    sim->set_force_kernel(kernel);
-    sim->run(400);
-    expect_bitwise_equal(*reference, *sim);
-    ++compared;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    auto reference = sheared_packing(threads);
+    reference->set_force_kernel(ForceKernel::scalar);
+    reference->run(400);
+    for (ForceKernel kernel : {ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
+      if (!force_kernel_available(kernel)) continue;
+      SCOPED_TRACE(force_kernel_name(kernel));
+      auto sim = sheared_packing(threads);
+      sim->set_force_kernel(kernel);
+      sim->run(400);
+      expect_bitwise_equal(*reference, *sim);
+      ++compared;
+    }
   }
   if (compared == 0) GTEST_SKIP() << "no SIMD kernel runs on this processor";
 }
