@@ -14,8 +14,23 @@
 
 namespace gouge::detail {
 
+// The law coefficients that depend on the two materials alone, by material
+// pair (PairList::material_pair), for up to eight material pairs (two
+// materials): one AVX-512 register each, indexed by a permute, so the pass
+// streams one byte per pair for them instead of 24. gouge-bench shear8k in one
+// process, rounds alternating with the per-pair arrays, median ratio: 0.936 at
+// 16 tiles (10 pairs of rounds), 0.980 at 4, 1.001 and 0.997 at one (30).
+struct MaterialPairTable {
+  static constexpr std::size_t capacity = 8;
+  bool usable = false;  // whether every pair's material pair is in the table
+  alignas(64) double tangential_stiffness_ratio[capacity] = {};
+  alignas(64) double tangential_damping_ratio[capacity] = {};
+  alignas(64) double friction[capacity] = {};
+};
+
 struct PairPassArguments {
   PairList* pairs;
+  const MaterialPairTable* materials;
   const Kinematics* kinematics;  // one record per particle, packed this step
   std::size_t particle_count;    // records in `kinematics`
   double history_time_step;      // dt, or 0 for a force evaluation that keeps the history

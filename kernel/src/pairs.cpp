@@ -7,6 +7,7 @@ void PairList::resize(std::size_t real_count, std::int32_t padding_particle) {
   const std::size_t padded = (real_count + pair_padding - 1) / pair_padding * pair_padding;
   for (auto* array : {&first, &second})
     assign_with_room(*array, padded, 0);
+  assign_with_room(material_pair, padded, std::uint8_t{0});
   for (auto* array :
        {&shift_x, &stiffness, &damping, &tangential_stiffness_ratio, &tangential_damping_ratio,
         &friction, &spring_x, &spring_y, &spring_z, &dissipated_normal, &dissipated_tangential,

@@ -52,7 +52,8 @@ void gather_all_but(std::size_t begin, std::size_t end, const std::vector<std::u
 Simulation::Simulation(const SimulationSettings& settings, MaterialTable materials)
     : settings_(settings),
       materials_(std::move(materials)),
-      rebuild_scratch_(std::make_unique<detail::RebuildScratch>()) {
+      rebuild_scratch_(std::make_unique<detail::RebuildScratch>()),
+      material_table_(std::make_unique<detail::MaterialPairTable>()) {
   require_positive(settings_.time_step, "time_step", "s");
   if (!(settings_.skin >= 0.0) || !std::isfinite(settings_.skin)) {
     throw std::invalid_argument("skin = " + std::to_string(settings_.skin) +
@@ -286,12 +287,27 @@ void Simulation::rebuild() {
 void Simulation::refresh_coefficients() {
   const int materials = materials_.size();
   const auto& p = particles_;
+  // The table of what depends on the materials alone: the same function as
+  // each pair's coefficients, so the same bits.
+  detail::MaterialPairTable& table = *material_table_;
+  table.usable = pair_constants_.size() <= detail::MaterialPairTable::capacity;
+  if (table.usable) {
+    for (std::size_t m = 0; m < pair_constants_.size(); ++m) {
+      const ContactCoefficients<double> c =
+          pair_coefficients(pair_constants_[m], 1.0, 1.0, 1.0, 1.0);
+      table.tangential_stiffness_ratio[m] = c.tangential_stiffness_ratio;
+      table.tangential_damping_ratio[m] = c.tangential_damping_ratio;
+      table.friction[m] = c.friction;
+    }
+  }
   for (std::size_t k = 0; k < pairs_.count; ++k) {
     const auto i = static_cast<std::size_t>(pairs_.first[k]),
                j = static_cast<std::size_t>(pairs_.second[k]);
-    const ContactCoefficients<double> c = pair_coefficients(
-        pair_constants_[static_cast<std::size_t>(p.material[i] * materials + p.material[j])],
-        p.radius[i], p.radius[j], p.inverse_mass[i], p.inverse_mass[j]);
+    const auto material_pair = static_cast<std::size_t>(p.material[i] * materials + p.material[j]);
+    const ContactCoefficients<double> c =
+        pair_coefficients(pair_constants_[material_pair], p.radius[i], p.radius[j],
+                          p.inverse_mass[i], p.inverse_mass[j]);
+    if (table.usable) pairs_.material_pair[k] = static_cast<std::uint8_t>(material_pair);
     pairs_.radius_sum[k] = p.radius[i] + p.radius[j];
     pairs_.stiffness[k] = c.stiffness;
     pairs_.damping[k] = c.damping;
@@ -343,9 +359,15 @@ void Simulation::compute_forces() {
 void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto start = std::chrono::steady_clock::now();
   if (!kinematics_current_) run_in_arena([&] { pack_kinematics(); });
-  const detail::PairPassArguments args{
-      &pairs_, kinematics_.data(),     kinematics_.size(),  advance ? settings_.time_step : 0.0,
-      advance, settings_.track_energy, settings_.time_step, results == PairResults::keep};
+  const detail::PairPassArguments args{&pairs_,
+                                       material_table_.get(),
+                                       kinematics_.data(),
+                                       kinematics_.size(),
+                                       advance ? settings_.time_step : 0.0,
+                                       advance,
+                                       settings_.track_energy,
+                                       settings_.time_step,
+                                       results == PairResults::keep};
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   ParticleStore& p = particles_;

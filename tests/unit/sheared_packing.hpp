@@ -28,15 +28,30 @@ namespace gouge::test {
 // wall_friction > 0 makes the side walls frictional (wall springs in play);
 // track_energy turns on the energy budget; the particles' ids are the file's
 // times id_stride.
+// With two_grain_materials, the grains of odd id are of a second, softer
+// material (Young's modulus and Poisson's ratio differ, so do the tangential
+// ratios; μ 0.3 against the first, 0.7 among themselves) and the walls are of
+// the first; spare_materials adds that many materials no particle uses.
 inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_friction = 0.0,
                                                    bool track_energy = false,
-                                                   std::int64_t id_stride = 1) {
+                                                   std::int64_t id_stride = 1,
+                                                   bool two_grain_materials = false,
+                                                   int spare_materials = 0) {
   constexpr double cut = 2.75e-3, width = 0.8e-3, plate_diameter = 150e-6;  // m
   MaterialTable materials;
   const int grain = materials.add({"grain", youngs, poisson, density});
-  const int side = materials.add({"side", youngs, poisson, density});
+  int side = grain, soft = grain;
   materials.set_interaction(grain, grain, {0.5, 0.87});
-  materials.set_interaction(grain, side, {wall_friction, 0.87});
+  if (two_grain_materials) {
+    soft = materials.add({"soft", 0.5 * youngs, 0.4, density});
+    materials.set_interaction(grain, soft, {0.3, 0.87});
+    materials.set_interaction(soft, soft, {0.7, 0.87});
+  } else {
+    side = materials.add({"side", youngs, poisson, density});
+    materials.set_interaction(grain, side, {wall_friction, 0.87});
+  }
+  for (int spare = 0; spare < spare_materials; ++spare)
+    materials.add({"spare " + std::to_string(spare), youngs, poisson, density});
   SimulationSettings settings;
   settings.time_step = 1e-8;
   settings.skin = 1e-6;
@@ -76,6 +91,7 @@ inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_fric
     const double r = 0.5 * diameter;
     ParticleSpec spec{{x, y, z}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, grain, -1, id};
     if (kind == "grain") {
+      if (id % 2 != 0) spec.material = soft;
       if (x - r < 0.0 || x + r > cut) continue;
     } else {
       if (x < 0.0 || x >= cut) continue;

@@ -57,6 +57,33 @@ TEST(StepAhead, EveryForceKernelGivesTheScalarKernelsBits) {
   if (compared == 0) GTEST_SKIP() << "no SIMD kernel runs on this processor";
 }
 
+// The pair pass takes the coefficients that depend on the materials alone from
+// a table by material pair when there are at most eight material pairs, else
+// from each pair's own arrays. Two grain materials of different tangential
+// ratios and friction, then the same with a spare third material (nine pairs,
+// no table): every kernel, one and two threads, the same bits.
+TEST(StepAhead, TheMaterialPairTableGivesThePairArraysBits) {
+  int compared = 0;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    auto arrays = sheared_packing(threads, 0.0, false, 1, true, 1);
+    arrays->set_force_kernel(ForceKernel::scalar);
+    arrays->run(300);
+    EXPECT_GT(arrays->contact_count(), 2000);
+    for (ForceKernel kernel :
+         {ForceKernel::scalar, ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
+      if (!force_kernel_available(kernel)) continue;
+      SCOPED_TRACE(force_kernel_name(kernel));
+      auto table = sheared_packing(threads, 0.0, false, 1, true, 0);
+      table->set_force_kernel(kernel);
+      table->run(300);
+      expect_bitwise_equal(*arrays, *table);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1);
+}
+
 class FreeFlight : public ::testing::Test {
  protected:
   FreeFlight() : sim(settings(), materials()) {

@@ -51,6 +51,11 @@ struct PairList {
   // Coefficients (ContactCoefficients) and the contact distance r_i + r_j.
   AlignedVector<double> radius_sum, stiffness, damping, tangential_stiffness_ratio,
       tangential_damping_ratio, friction;
+  // The pair's materials, a·M + b for materials a (of i) and b (of j) of M: the
+  // coefficients that depend on the materials alone (tangential ratios,
+  // friction) come from a table by it (detail::MaterialPairTable) when there
+  // are few material pairs, one byte per pair to stream instead of 24.
+  AlignedVector<std::uint8_t> material_pair;
   // Tangential spring ξ of i against j, m. Zero when the pair is apart.
   AlignedVector<double> spring_x, spring_y, spring_z;
   // Energy budget of this pair, J (accumulated when the simulation tracks

@@ -31,9 +31,10 @@
 namespace gouge {
 
 namespace detail {
-struct Kinematics;       // kernel/src/kinematics.hpp
-struct RebuildScratch;   // kernel/src/neighbour.hpp
-struct GatherArguments;  // kernel/src/gather_ahead.hpp
+struct Kinematics;         // kernel/src/kinematics.hpp
+struct RebuildScratch;     // kernel/src/neighbour.hpp
+struct GatherArguments;    // kernel/src/gather_ahead.hpp
+struct MaterialPairTable;  // kernel/src/pair_pass.hpp
 }  // namespace detail
 
 // Planar walls a simulation may have (a small fixed number keeps the per-step
@@ -307,6 +308,9 @@ class Simulation {
   std::unique_ptr<ThreadArena> arena_;
   // The buffers a rebuild works in, kept for the next one (neighbour.hpp).
   std::unique_ptr<detail::RebuildScratch> rebuild_scratch_;
+  // The coefficients of each material pair that the pair pass reads by
+  // PairList::material_pair, refreshed with the pairs' own.
+  std::unique_ptr<detail::MaterialPairTable> material_table_;
   PhaseTimes times_;
 };
 
