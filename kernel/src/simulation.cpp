@@ -47,6 +47,19 @@ void gather_all_but(std::size_t begin, std::size_t end, const std::vector<std::u
   gather(begin, end);
 }
 
+// Calls gather(from, to) for each run of consecutive indices in `indices`
+// (sorted), so that whole groups of eight go through the SIMD gather.
+template <class Gather>
+void for_each_run(const std::vector<std::uint32_t>& indices, Gather gather) {
+  for (std::size_t e = 0; e < indices.size();) {
+    std::size_t end = e + 1;
+    while (end < indices.size() && indices[end] == indices[end - 1] + 1)
+      ++end;
+    gather(std::size_t{indices[e]}, std::size_t{indices[end - 1]} + 1);
+    e = end;
+  }
+}
+
 }  // namespace
 
 Simulation::Simulation(const SimulationSettings& settings, MaterialTable materials)
@@ -447,15 +460,14 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   });
   const auto rest_start = std::chrono::steady_clock::now();
   // The rest, once every block is done: the late grains and members, on this
-  // thread alone. It is little work (on shear8k at two threads 158 grains and
-  // the plate spheres near the other thread's blocks), and shared out it took
-  // longer than alone, the other thread's share of sums coming from this one's
-  // cache.
+  // thread alone, in runs (whole groups of eight, assign_slices). It is little
+  // work (on shear8k at two threads 252 grains and 46 plate spheres near the
+  // other thread's blocks), and shared out it took longer than alone, the other
+  // thread's share of sums coming from this one's cache.
   late_largest_ = 0.0;
-  for (const std::uint32_t q : late_grains_)
-    gather_grains(q, q + std::size_t{1}, late_largest_);
-  for (const std::uint32_t q : late_members_)
-    gather_forces(q, q + std::size_t{1});
+  for_each_run(late_grains_,
+               [&](std::size_t from, std::size_t to) { gather_grains(from, to, late_largest_); });
+  for_each_run(late_members_, [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
   kinematics_current_ = false;  // the gather changed velocities
   grains_ahead_ = advance;      // and, after a step, did the grains' next first half
   pair_results_current_ = results == PairResults::keep;

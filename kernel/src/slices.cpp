@@ -21,6 +21,8 @@ namespace {
 // thread, two unchanged; 1024 no better).
 constexpr std::size_t grains_per_block = 512;
 constexpr std::size_t largest_block_count = 64;
+// Particles per aligned group whose per-particle array entries share a cache line.
+constexpr std::size_t late_group = 8;
 
 std::size_t block_count(std::size_t free_grains) {
   std::size_t count = 1;
@@ -177,6 +179,36 @@ void Simulation::assign_slices() {
     }
     return false;
   };
+  std::vector<char> late(n, 0);
+  for (std::size_t t = 0; t < threads; ++t) {
+    const Slice& slice = slices_[t];
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
+      for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q)
+        late[q] = written_outside(q, slice.block_begin, b);
+    for (std::size_t q = slice.member_begin; q < slice.member_end; ++q)
+      late[q] = written_outside(q, slice.block_begin, slice.block_end - 1);
+  }
+  // Every particle of a late one's aligned group of eight (of its kind) is
+  // late as well: the group's entries of each per-particle array share one
+  // cache line (and its eight records twelve), which the thread that gathers
+  // the rest would otherwise write while another thread's gather writes its
+  // neighbours (the rest took 15 µs a pass on shear8k at two threads, for 158
+  // grains and 17 plate spheres; grouped, 252 and 46, eight at a time: gather
+  // phase 5.5 -> 4.0 ns per grain-step, step 23.8 -> 23.4, fastest of 8).
+  const auto widen = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t group = begin / late_group * late_group; group < end; group += late_group) {
+      const std::size_t from = std::max(group, begin), to = std::min(group + late_group, end);
+      if (std::any_of(late.begin() + static_cast<std::ptrdiff_t>(from),
+                      late.begin() + static_cast<std::ptrdiff_t>(to),
+                      [](char l) { return l != 0; }))
+        std::fill(late.begin() + static_cast<std::ptrdiff_t>(from),
+                  late.begin() + static_cast<std::ptrdiff_t>(to), char{1});
+    }
+  };
+  if (threads > 1) {
+    widen(0, free_count);
+    widen(free_count, n);
+  }
   late_grains_.clear();
   late_begin_.assign(count + 1, 0);
   late_members_.clear();
@@ -185,13 +217,11 @@ void Simulation::assign_slices() {
     const Slice& slice = slices_[t];
     for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
       for (std::size_t q = blocks_[b].free_begin; q < blocks_[b].free_end; ++q)
-        if (written_outside(q, slice.block_begin, b))
-          late_grains_.push_back(static_cast<std::uint32_t>(q));
+        if (late[q]) late_grains_.push_back(static_cast<std::uint32_t>(q));
       late_begin_[b + 1] = late_grains_.size();
     }
     for (std::size_t q = slice.member_begin; q < slice.member_end; ++q)
-      if (written_outside(q, slice.block_begin, slice.block_end - 1))
-        late_members_.push_back(static_cast<std::uint32_t>(q));
+      if (late[q]) late_members_.push_back(static_cast<std::uint32_t>(q));
     late_member_begin_[t + 1] = late_members_.size();
   }
   assign_wall_candidates();
