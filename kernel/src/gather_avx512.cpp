@@ -15,8 +15,12 @@
 namespace gouge::detail {
 
 #if defined(__AVX512F__)
-double gather_ahead_avx512(const GatherArguments& a, std::size_t begin, std::size_t end,
+double gather_ahead_avx512(const GatherArguments& arguments, std::size_t begin, std::size_t end,
                            double largest) {
+  // A copy whose address no store can reach, so that its pointers need not be
+  // read again after every store through a double* (shear8k at one thread,
+  // rounds alternating with the reference, median ratios 0.996 and 0.992).
+  const GatherArguments a = arguments;
   constexpr std::size_t width = 8;
   const __m512d dt = _mm512_set1_pd(a.time_step);
   const __m512d half_step = _mm512_set1_pd(0.5 * a.time_step);
@@ -94,7 +98,7 @@ double gather_ahead_avx512(const GatherArguments& a, std::size_t begin, std::siz
   _mm512_store_pd(lanes, largest_lanes);
   for (double value : lanes)
     largest = std::max(largest, value);
-  return gather_ahead_scalar(a, q, end, largest);
+  return gather_ahead_scalar(arguments, q, end, largest);
 }
 #else
 // Built without AVX-512 (GOUGE_NATIVE on a processor that lacks it): never chosen.
