@@ -28,10 +28,11 @@ namespace gouge::test {
 // wall_friction > 0 makes the side walls frictional (wall springs in play);
 // track_energy turns on the energy budget; the particles' ids are the file's
 // times id_stride.
-// With two_grain_materials, the grains of odd id are of a second, softer
-// material (Young's modulus and Poisson's ratio differ, so do the tangential
-// ratios; μ 0.3 against the first, 0.7 among themselves) and the walls are of
-// the first; spare_materials adds that many materials no particle uses.
+// With two_grain_materials, the grains of odd id (in the file) are of a second,
+// softer material (Young's modulus and Poisson's ratio differ, so do the
+// tangential ratios; μ 0.3 against the first, 0.7 among themselves) and the
+// walls are of the first, so frictional (wall_friction must be 0);
+// spare_materials adds that many materials no particle uses.
 inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_friction = 0.0,
                                                    bool track_energy = false,
                                                    std::int64_t id_stride = 1,
@@ -43,6 +44,7 @@ inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_fric
   int side = grain, soft = grain;
   materials.set_interaction(grain, grain, {0.5, 0.87});
   if (two_grain_materials) {
+    EXPECT_EQ(wall_friction, 0.0) << "the walls are of the first grain material";
     soft = materials.add({"soft", 0.5 * youngs, 0.4, density});
     materials.set_interaction(grain, soft, {0.3, 0.87});
     materials.set_interaction(soft, soft, {0.7, 0.87});
@@ -87,11 +89,12 @@ inline std::unique_ptr<Simulation> sheared_packing(int threads, double wall_fric
     std::string kind;
     double x = 0.0, y = 0.0, z = 0.0, diameter = 0.0;
     if (!(fields >> id >> kind >> x >> y >> z >> diameter)) continue;
+    const bool odd = id % 2 != 0;
     id *= id_stride;
     const double r = 0.5 * diameter;
     ParticleSpec spec{{x, y, z}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, r, grain, -1, id};
     if (kind == "grain") {
-      if (id % 2 != 0) spec.material = soft;
+      if (odd) spec.material = soft;
       if (x - r < 0.0 || x + r > cut) continue;
     } else {
       if (x < 0.0 || x >= cut) continue;

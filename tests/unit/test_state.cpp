@@ -35,6 +35,22 @@ TEST(State, RestoredRunContinuesBitwise) {
   EXPECT_GT(largest, 0.0);
 }
 
+// Two grain materials, so pairs of three material pairs, whose coefficients
+// the pass reads by each pair's material-pair byte (MaterialPairTable): the
+// restored list must name them as the saved one did.
+TEST(State, RestoredRunWithTwoGrainMaterialsContinuesBitwise) {
+  auto original = sheared_packing(2, 0.0, false, 1, true);
+  original->run(200);
+  const KernelState saved = original->save_state();
+  original->run(300);
+
+  auto resumed = sheared_packing(1, 0.0, false, 1, true);
+  resumed->restore_state(saved);
+  resumed->run(300);
+  EXPECT_EQ(resumed->step_count(), original->step_count());
+  expect_bitwise_equal(*original, *resumed);
+}
+
 TEST(State, RejectsAStateOfAnotherSetUp) {
   auto original = sheared_packing(1);
   original->run(10);

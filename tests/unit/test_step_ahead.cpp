@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "physics.hpp"
 #include "sheared_packing.hpp"
 
@@ -82,6 +84,8 @@ TEST(StepAhead, TheMaterialPairTableGivesThePairArraysBits) {
     }
   }
   EXPECT_GT(compared, 1);
+  if (!force_kernel_available(ForceKernel::avx512))
+    std::printf("no AVX-512 here: the table's permute lookup went untested\n");
 }
 
 class FreeFlight : public ::testing::Test {

@@ -54,7 +54,8 @@ struct PairList {
   // The pair's materials, a·M + b for materials a (of i) and b (of j) of M: the
   // coefficients that depend on the materials alone (tangential ratios,
   // friction) come from a table by it (detail::MaterialPairTable) when there
-  // are few material pairs, one byte per pair to stream instead of 24.
+  // are few material pairs, one byte per pair to stream instead of 24. Written
+  // only when the table is in use (at most eight material pairs); all zero otherwise.
   AlignedVector<std::uint8_t> material_pair;
   // Tangential spring ξ of i against j, m. Zero when the pair is apart.
   AlignedVector<double> spring_x, spring_y, spring_z;
@@ -80,7 +81,9 @@ struct PairList {
   // writes. Padding entries point at the last sum, a sink nobody reads. So no
   // two threads write one sum, and every sum is added up in pair order.
   AlignedVector<std::uint32_t> first_sum, second_sum;
-  AlignedVector<ParticleSum> sums;  // particles, then cross slots, then the sink
+  // Particles, then cross slots, then the sink: scratch of the force pass (after
+  // an AVX-512 gather a grain's own sum may hold its cross slots folded in).
+  AlignedVector<ParticleSum> sums;
   // Particle p's cross slots are cross_sums[cross_begin[p] … cross_begin[p+1]),
   // in pair order; the gather adds them to the particle's own sum.
   AlignedVector<std::uint32_t> cross_begin, cross_sums;

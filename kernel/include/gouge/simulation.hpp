@@ -278,12 +278,14 @@ class Simulation {
   // The free grains that a block of another thread's run, or a later block of
   // their own thread's, adds to: gathered after the whole force pass, every
   // other grain inside it right after its block (Simulation::forces_and_gather).
+  // With them, every grain of their aligned groups of eight, whose array entries
+  // share cache lines (assign_slices).
   // Block b's, in index order: late_grains_[late_begin_[b], late_begin_[b + 1]).
   std::vector<std::uint32_t> late_grains_;
   std::vector<std::size_t> late_begin_;
   // Likewise the rigid members (plate spheres) that a block of another thread
-  // adds to; every other member is gathered by its own thread once its blocks
-  // are done. Slice s's, in index order: late_members_[late_member_begin_[s],
+  // adds to, in groups of eight too; every other member is gathered by its own thread once its
+  // blocks are done. Slice s's, in index order: late_members_[late_member_begin_[s],
   // late_member_begin_[s + 1]).
   std::vector<std::uint32_t> late_members_;
   std::vector<std::size_t> late_member_begin_;
