@@ -70,15 +70,6 @@ struct Lanes<double> {
   static double load(const double* p) { return *p; }
   static void store(double* p, double value) { *p = value; }
   static bool none(bool mask) { return !mask; }
-  static ContactCoefficients<double> coefficients(const PairList& pairs,
-                                                  const MaterialPairTable& table, std::size_t k) {
-    if (!table.usable)
-      return {pairs.stiffness[k], pairs.damping[k], pairs.tangential_stiffness_ratio[k],
-              pairs.tangential_damping_ratio[k], pairs.friction[k]};
-    const std::size_t m = pairs.material_pair[k];
-    return {pairs.stiffness[k], pairs.damping[k], table.tangential_stiffness_ratio[m],
-            table.tangential_damping_ratio[m], table.friction[m]};
-  }
   static PartnerLanes<double> partner(const Kinematics* records, const std::int32_t* index) {
     const Kinematics& k = records[*index];
     return {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
@@ -293,34 +284,6 @@ template <class Real>
 }
 #endif
 
-// Any instruction set: the coefficient arrays (the values the table holds).
-template <class Real, class Arch>
-[[gnu::always_inline]] inline ContactCoefficients<Real> load_pair_coefficients(
-    const PairList& pairs, const MaterialPairTable&, std::size_t k, Arch) {
-  return {Real::load_aligned(&pairs.stiffness[k]), Real::load_aligned(&pairs.damping[k]),
-          Real::load_aligned(&pairs.tangential_stiffness_ratio[k]),
-          Real::load_aligned(&pairs.tangential_damping_ratio[k]),
-          Real::load_aligned(&pairs.friction[k])};
-}
-
-#if defined(__AVX512F__)
-// AVX-512: the eight pairs' material-pair bytes widened to lane indices, each
-// table register permuted by them.
-template <class Real>
-[[gnu::always_inline]] inline ContactCoefficients<Real> load_pair_coefficients(
-    const PairList& pairs, const MaterialPairTable& table, std::size_t k, xsimd::avx512f) {
-  if (!table.usable) return load_pair_coefficients<Real>(pairs, table, k, xsimd::generic{});
-  const __m512i index = _mm512_cvtepu8_epi64(
-      _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&pairs.material_pair[k])));
-  const auto lookup = [&](const double* column) {
-    return Real(_mm512_permutexvar_pd(index, _mm512_load_pd(column)));
-  };
-  return {Real::load_aligned(&pairs.stiffness[k]), Real::load_aligned(&pairs.damping[k]),
-          lookup(table.tangential_stiffness_ratio), lookup(table.tangential_damping_ratio),
-          lookup(table.friction)};
-}
-#endif
-
 template <class Arch>
 struct Lanes<xsimd::batch<double, Arch>> {
   using Real = xsimd::batch<double, Arch>;
@@ -330,10 +293,6 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
   static PartnerLanes<Real> partner(const Kinematics* records, const std::int32_t* index) {
     return load_partners<Real>(records, index, Arch{});
-  }
-  static ContactCoefficients<Real> coefficients(const PairList& pairs,
-                                                const MaterialPairTable& table, std::size_t k) {
-    return load_pair_coefficients<Real>(pairs, table, k, Arch{});
   }
 
   static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
@@ -373,6 +332,36 @@ template <class Real, class Entries>
   return {L::load(&entries.stiffness[k]), L::load(&entries.damping[k]),
           L::load(&entries.tangential_stiffness_ratio[k]),
           L::load(&entries.tangential_damping_ratio[k]), L::load(&entries.friction[k])};
+}
+
+// A pair pass's entries k … k + width: stiffness and damping from the pair's
+// arrays; the coefficients of the materials alone from the table by material
+// pair (MaterialPairTable) where it is in use and the lanes are scalar or
+// AVX-512 (a permute of one register per coefficient), else from the arrays
+// too, which hold the same values.
+template <class Real>
+[[gnu::always_inline]] inline ContactCoefficients<Real> load_pair_coefficients(
+    const PairList& pairs, const MaterialPairTable& table, std::size_t k) {
+  if (table.usable) {
+    if constexpr (std::is_same_v<Real, double>) {
+      const std::size_t m = pairs.material_pair[k];
+      return {pairs.stiffness[k], pairs.damping[k], table.tangential_stiffness_ratio[m],
+              table.tangential_damping_ratio[m], table.friction[m]};
+    }
+#if defined(GOUGE_PAIR_PASS_SIMD) && defined(__AVX512F__)
+    if constexpr (std::is_same_v<Real, xsimd::batch<double, xsimd::avx512f>>) {
+      const __m512i index = _mm512_cvtepu8_epi64(
+          _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&pairs.material_pair[k])));
+      const auto lookup = [&](const double* column) {
+        return Real(_mm512_permutexvar_pd(index, _mm512_load_pd(column)));
+      };
+      return {Real::load_aligned(&pairs.stiffness[k]), Real::load_aligned(&pairs.damping[k]),
+              lookup(table.tangential_stiffness_ratio), lookup(table.tangential_damping_ratio),
+              lookup(table.friction)};
+    }
+#endif
+  }
+  return load_coefficients<Real>(pairs, k);
 }
 
 // How far ahead of a batch's first particle i the pass prefetches records, in
@@ -468,7 +457,8 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     in.velocity_y = i.velocity_y - j.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
     in.velocity_z = i.velocity_z - j.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
 
-    const ContactCoefficients<Real> coefficients = L::coefficients(pairs, *args.materials, k);
+    const ContactCoefficients<Real> coefficients =
+        load_pair_coefficients<Real>(pairs, *args.materials, k);
     TangentialSpring<Real> spring{L::load(&pairs.spring_x[k]), L::load(&pairs.spring_y[k]),
                                   L::load(&pairs.spring_z[k])};
 
