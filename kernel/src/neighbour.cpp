@@ -88,7 +88,26 @@ CellGrid make_grid(const ParticleStore& particles, const Box& box, double cutoff
 }
 
 void require_unique_ids(const ParticleStore& particles) {
-  std::vector<std::int64_t> ids(particles.id.begin(), particles.id.end());
+  const auto& id = particles.id;
+  if (id.empty()) return;
+  // Ids dense enough (the usual case: given in order, and breakage appends):
+  // one flag per id in their range instead of a sort, at every rebuild
+  // (shear8k, 8726 ids: the sort was about 6% of a rebuild).
+  const auto [lowest, highest] = std::minmax_element(id.begin(), id.end());
+  const auto span = static_cast<std::uint64_t>(*highest) - static_cast<std::uint64_t>(*lowest);
+  if (span < 4 * static_cast<std::uint64_t>(id.size())) {
+    std::vector<std::uint8_t> seen(span + 1, 0);
+    bool repeated = false;
+    for (const std::int64_t value : id) {
+      std::uint8_t& flag =
+          seen[static_cast<std::uint64_t>(value) - static_cast<std::uint64_t>(*lowest)];
+      repeated = repeated || flag != 0;
+      flag = 1;
+    }
+    if (!repeated) return;
+  }
+  // Sparse ids, or a repeat: sorted, so that the message names the smallest repeated id.
+  std::vector<std::int64_t> ids(id.begin(), id.end());
   std::sort(ids.begin(), ids.end());
   const auto twice = std::adjacent_find(ids.begin(), ids.end());
   if (twice != ids.end())
@@ -151,8 +170,8 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   const double half_length = 0.5 * length;
   // Appends to `mine` every partner j > i of particle i within reach, in
   // stencil and cell order. Branch-free: every candidate is written and kept
-  // (count advanced) only if it qualifies, since the test is a coin toss for
-  // the branch predictor (about half the candidates are within reach).
+  // (count advanced) only if it qualifies, since whether a candidate is within
+  // reach follows no pattern the branch predictor could learn.
   const auto add_partners = [&](std::size_t i, SearchScratch::ChunkPairs& mine) {
     const std::size_t room = mine.count + 27 * std::size_t{fullest};
     if (room > mine.second.size()) {
@@ -168,6 +187,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
     const double xi = particles.position_x[i], yi = particles.position_y[i],
                  zi = particles.position_z[i];
     const double ri = particles.radius[i];
+    const std::uint32_t* const members = cell_members.data();
     const bool member_i = particles.group[i] >= 0;
     const bool periodic = box.periodic_x;
     for (int oz = -1; oz <= 1; ++oz) {
@@ -178,14 +198,25 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
         if (y < 0 || y >= grid.count_y) continue;
         for (int ox = -1; ox <= 1; ++ox) {
           int x = cx + ox;
-          if (grid.periodic_x) {
-            x = (x + grid.count_x) % grid.count_x;
-          } else if (x < 0 || x >= grid.count_x) {
-            continue;
+          if (x < 0 || x >= grid.count_x) {
+            if (!grid.periodic_x) continue;
+            x += x < 0 ? grid.count_x : -grid.count_x;
           }
           const std::size_t c = static_cast<std::size_t>(grid.index(x, y, z));
-          for (std::uint32_t m = cell_begin[c]; m < cell_begin[c + 1]; ++m) {
-            const std::size_t j = cell_members[m];
+          // A cell's members are in index order (the counting sort above), so
+          // i's partners j > i are a tail of them, found without testing the
+          // rest: none in most cells behind i's (particles are in cell order),
+          // all in most ahead. Same pairs in the same order as testing j > i
+          // for every member; a rebuild of shear8k took 7.8 -> 6.1 ms at one
+          // thread, 6.0 -> 4.6 at two (medians of 4, alternating; with the
+          // id check by flags and the coefficients shared out).
+          const std::uint32_t* m = members + cell_begin[c];
+          const std::uint32_t* const members_end = members + cell_begin[c + 1];
+          if (m == members_end || members_end[-1] <= i) continue;
+          while (*m <= i)
+            ++m;
+          for (; m < members_end; ++m) {
+            const std::size_t j = *m;
             const double raw_dx = particles.position_x[j] - xi;
             const double shift = !periodic               ? 0.0
                                  : raw_dx > half_length  ? -length
@@ -195,7 +226,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
             const double dy = particles.position_y[j] - yi, dz = particles.position_z[j] - zi;
             const double reach = ri + particles.radius[j] + skin;
             // Rigid members never meet each other.
-            const bool keep = (j > i) & !(member_i & (particles.group[j] >= 0)) &
+            const bool keep = !(member_i & (particles.group[j] >= 0)) &
                               (dx * dx + dy * dy + dz * dz < reach * reach);
             first[count] = static_cast<std::int32_t>(i);
             second[count] = static_cast<std::int32_t>(j);

@@ -313,21 +313,28 @@ void Simulation::refresh_coefficients() {
       table.friction[m] = c.friction;
     }
   }
-  for (std::size_t k = 0; k < pairs_.count; ++k) {
-    const auto i = static_cast<std::size_t>(pairs_.first[k]),
-               j = static_cast<std::size_t>(pairs_.second[k]);
-    const auto material_pair = static_cast<std::size_t>(p.material[i] * materials + p.material[j]);
-    const ContactCoefficients<double> c =
-        pair_coefficients(pair_constants_[material_pair], p.radius[i], p.radius[j],
-                          p.inverse_mass[i], p.inverse_mass[j]);
-    if (table.usable) pairs_.material_pair[k] = static_cast<std::uint8_t>(material_pair);
-    pairs_.radius_sum[k] = p.radius[i] + p.radius[j];
-    pairs_.stiffness[k] = c.stiffness;
-    pairs_.damping[k] = c.damping;
-    pairs_.tangential_stiffness_ratio[k] = c.tangential_stiffness_ratio;
-    pairs_.tangential_damping_ratio[k] = c.tangential_damping_ratio;
-    pairs_.friction[k] = c.friction;
-  }
+  const auto refresh_pairs = [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const auto i = static_cast<std::size_t>(pairs_.first[k]),
+                 j = static_cast<std::size_t>(pairs_.second[k]);
+      const auto material_pair =
+          static_cast<std::size_t>(p.material[i] * materials + p.material[j]);
+      const ContactCoefficients<double> c =
+          pair_coefficients(pair_constants_[material_pair], p.radius[i], p.radius[j],
+                            p.inverse_mass[i], p.inverse_mass[j]);
+      if (table.usable) pairs_.material_pair[k] = static_cast<std::uint8_t>(material_pair);
+      pairs_.radius_sum[k] = p.radius[i] + p.radius[j];
+      pairs_.stiffness[k] = c.stiffness;
+      pairs_.damping[k] = c.damping;
+      pairs_.tangential_stiffness_ratio[k] = c.tangential_stiffness_ratio;
+      pairs_.tangential_damping_ratio[k] = c.tangential_damping_ratio;
+      pairs_.friction[k] = c.friction;
+    }
+  };
+  // Each pair on its own, so shared out among the simulation's threads.
+  run_in_arena([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs_.count, 4096), refresh_pairs);
+  });
   wall_coefficients_.assign(walls_.size(), {});
   wall_frictional_.assign(walls_.size(), false);
   for (std::size_t w = 0; w < walls_.size(); ++w) {

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "sheared_packing.hpp"
 
@@ -49,6 +51,37 @@ TEST(HistoryIds, SparseIdsCarryTheSameHistoryAsDenseOnes) {
   EXPECT_GT(sprung, one.count / 4);
   const EnergyBudget a = dense->energy_budget(), b = sparse->energy_budget();
   EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+}
+
+// A repeated id is refused at the rebuild, which names the smallest repeated
+// one: found through one flag per id when the ids are dense, through a sort
+// when they are spread out (kernel/src/neighbour.cpp, require_unique_ids).
+TEST(HistoryIds, ARepeatedIdIsRefusedByName) {
+  for (const std::int64_t stride : {std::int64_t{1}, std::int64_t{1'000'000'007}}) {
+    MaterialTable materials;
+    const int grain = materials.add({"grain", 65e9, 0.25, 2900.0});
+    SimulationSettings settings;
+    settings.time_step = 1e-8;
+    settings.skin = 1e-5;
+    settings.threads = 1;
+    Simulation sim(settings, materials);
+    const std::int64_t ids[] = {9, 7, 5, 11, 7, 5};  // 5 and 7 repeat, 7 first
+    for (int k = 0; k < 6; ++k)
+      sim.add_particle({{1e-3 * k, 0.0, 0.0},
+                        {0.0, 0.0, 0.0},
+                        {0.0, 0.0, 0.0},
+                        1e-4,
+                        grain,
+                        -1,
+                        ids[k] * stride});
+    const std::string expected = "particle id = " + std::to_string(5 * stride) + " is used twice";
+    try {
+      sim.step();
+      ADD_FAILURE() << "ids repeated, stride " << stride << ": no error";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_EQ(error.what(), expected);
+    }
+  }
 }
 
 }  // namespace
