@@ -18,10 +18,14 @@
 
 namespace gouge::detail {
 
-// One partner of each pair in a batch, as lanes.
+// One partner of each pair in a batch, as lanes: where it is, and how it
+// moves, loaded apart, since a batch with no pair in contact needs only the first.
 template <class Real>
-struct PartnerLanes {
+struct PartnerPositions {
   Real position_x, position_y, position_z, radius;
+};
+template <class Real>
+struct PartnerMotion {
   Real velocity_x, velocity_y, velocity_z;
   Real spin_x, spin_y, spin_z;
 };
@@ -70,10 +74,15 @@ struct Lanes<double> {
   static double load(const double* p) { return *p; }
   static void store(double* p, double value) { *p = value; }
   static bool none(bool mask) { return !mask; }
-  static PartnerLanes<double> partner(const Kinematics* records, const std::int32_t* index) {
+  [[gnu::always_inline]] static PartnerPositions<double> positions(const Kinematics* records,
+                                                                   const std::int32_t* index) {
     const Kinematics& k = records[*index];
-    return {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
-            k.velocity_y, k.velocity_z, k.spin_x,     k.spin_y, k.spin_z};
+    return {k.position_x, k.position_y, k.position_z, k.radius};
+  }
+  [[gnu::always_inline]] static PartnerMotion<double> motion(const Kinematics* records,
+                                                             const std::int32_t* index) {
+    const Kinematics& k = records[*index];
+    return {k.velocity_x, k.velocity_y, k.velocity_z, k.spin_x, k.spin_y, k.spin_z};
   }
   static void store_results(PairResult* out, double fx, double fy, double fz, double tx, double ty,
                             double tz, double half_overlap) {
@@ -93,23 +102,23 @@ struct Lanes<double> {
 };
 
 #if defined(GOUGE_PAIR_PASS_SIMD)
-// Any instruction set: the records' fields through the stack.
-template <class Real, class Arch>
-[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int32_t* index, Arch) {
+// Any instruction set: `count` fields of the records, as `field` reads them,
+// through the stack to `into`.
+template <class Real, std::size_t count, class Field>
+[[gnu::always_inline]] inline void load_fields(const Kinematics* records, const std::int32_t* index,
+                                               Field field, Real* const (&into)[count]) {
   constexpr std::size_t width = Real::size;
-  alignas(simd_alignment) double columns[10][width];
-  for (std::size_t lane = 0; lane < width; ++lane) {
-    const Kinematics& k = records[index[lane]];
-    const double values[10] = {k.position_x, k.position_y, k.position_z, k.radius, k.velocity_x,
-                               k.velocity_y, k.velocity_z, k.spin_x,     k.spin_y, k.spin_z};
-    for (int column = 0; column < 10; ++column)
-      columns[column][lane] = values[column];
-  }
-  const auto column = [&](int c) { return Real::load_aligned(columns[c]); };
-  return {column(0), column(1), column(2), column(3), column(4),
-          column(5), column(6), column(7), column(8), column(9)};
+  alignas(simd_alignment) double columns[count][width];
+  for (std::size_t lane = 0; lane < width; ++lane)
+    for (std::size_t c = 0; c < count; ++c)
+      columns[c][lane] = field(records[index[lane]], c);
+  for (std::size_t c = 0; c < count; ++c)
+    *into[c] = Real::load_aligned(columns[c]);
 }
+
+// Whether load_quarter below transposes records for instruction set Arch.
+template <class Arch>
+inline constexpr bool has_record_transpose = false;
 
 #if defined(__AVX2__)
 // Four rows of four doubles (one 32-byte quarter of a record per lane) to four
@@ -125,54 +134,81 @@ template <class Real, class Arch>
 }
 
 // Quarter `quarter` (0: x, y, z, r; 1: vx, vy, vz, 1/m; 2: ωx, ωy, ωz, 1/I) of
-// the record of particle index[lane].
-[[gnu::always_inline]] inline __m256d record_quarter(const Kinematics* records,
-                                                     const std::int32_t* index, int lane,
-                                                     int quarter) {
-  return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
+// four records, as four columns.
+[[gnu::always_inline]] inline void load_quarter(const Kinematics* records,
+                                                const std::int32_t* index, int quarter,
+                                                __m256d* columns, xsimd::avx2) {
+  const auto row = [&](int lane) {
+    return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
+  };
+  transpose4(row(0), row(1), row(2), row(3), columns);
 }
-
-// The twelve columns (x, y, z, r, vx, vy, vz, 1/m, ωx, ωy, ωz, 1/I) of four records.
-[[gnu::always_inline]] inline void load_four_records(const Kinematics* records,
-                                                     const std::int32_t* index, __m256d* columns) {
-  for (int quarter = 0; quarter < 3; ++quarter) {
-    const auto row = [&](int lane) { return record_quarter(records, index, lane, quarter); };
-    transpose4(row(0), row(1), row(2), row(3), columns + 4 * quarter);
-  }
-}
-
-template <class Real>
-[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int32_t* index,
-                                                               xsimd::avx2) {
-  __m256d c[12];
-  load_four_records(records, index, c);
-  return {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[8], c[9], c[10]};
-}
+template <>
+inline constexpr bool has_record_transpose<xsimd::avx2> = true;
 #endif
 
 #if defined(__AVX512F__)
-// One quarter of eight records to four columns of eight lanes (transpose_avx512.hpp).
-[[gnu::always_inline]] inline void load_eight_quarters(const Kinematics* records,
-                                                       const std::int32_t* index, int quarter,
-                                                       __m512d* columns) {
+// The same for eight records, as columns of eight lanes (transpose_avx512.hpp).
+[[gnu::always_inline]] inline void load_quarter(const Kinematics* records,
+                                                const std::int32_t* index, int quarter,
+                                                __m512d* columns, xsimd::avx512f) {
   rows_to_columns(
       [&](int lane) {
         return reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter;
       },
       columns);
 }
-
-template <class Real>
-[[gnu::always_inline]] inline PartnerLanes<Real> load_partners(const Kinematics* records,
-                                                               const std::int32_t* index,
-                                                               xsimd::avx512f) {
-  __m512d c[12];
-  for (int quarter = 0; quarter < 3; ++quarter)
-    load_eight_quarters(records, index, quarter, c + 4 * quarter);
-  return {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[8], c[9], c[10]};
-}
+template <>
+inline constexpr bool has_record_transpose<xsimd::avx512f> = true;
 #endif
+
+// A partner's position and radius: the records' first quarter.
+template <class Real, class Arch>
+[[gnu::always_inline]] inline PartnerPositions<Real> load_positions(const Kinematics* records,
+                                                                    const std::int32_t* index,
+                                                                    Arch) {
+  if constexpr (has_record_transpose<Arch>) {
+    typename Real::register_type c[4];
+    load_quarter(records, index, 0, c, Arch{});
+    return {c[0], c[1], c[2], c[3]};
+  } else {
+    PartnerPositions<Real> p;
+    Real* const fields[4] = {&p.position_x, &p.position_y, &p.position_z, &p.radius};
+    load_fields(
+        records, index,
+        [](const Kinematics& k, std::size_t c) {
+          const double values[4] = {k.position_x, k.position_y, k.position_z, k.radius};
+          return values[c];
+        },
+        fields);
+    return p;
+  }
+}
+
+// A partner's velocity and spin: the records' second and third quarters.
+template <class Real, class Arch>
+[[gnu::always_inline]] inline PartnerMotion<Real> load_motion(const Kinematics* records,
+                                                              const std::int32_t* index, Arch) {
+  if constexpr (has_record_transpose<Arch>) {
+    typename Real::register_type c[8];
+    load_quarter(records, index, 1, c, Arch{});
+    load_quarter(records, index, 2, c + 4, Arch{});
+    return {c[0], c[1], c[2], c[4], c[5], c[6]};
+  } else {
+    PartnerMotion<Real> m;
+    Real* const fields[6] = {&m.velocity_x, &m.velocity_y, &m.velocity_z,
+                             &m.spin_x,     &m.spin_y,     &m.spin_z};
+    load_fields(
+        records, index,
+        [](const Kinematics& k, std::size_t c) {
+          const double values[6] = {k.velocity_x, k.velocity_y, k.velocity_z,
+                                    k.spin_x,     k.spin_y,     k.spin_z};
+          return values[c];
+        },
+        fields);
+    return m;
+  }
+}
 
 // Any instruction set: the lanes through the stack, then pair by pair.
 template <class Real, class Arch>
@@ -291,8 +327,13 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static Real load(const double* p) { return Real::load_aligned(p); }
   static void store(double* p, const Real& value) { value.store_aligned(p); }
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
-  static PartnerLanes<Real> partner(const Kinematics* records, const std::int32_t* index) {
-    return load_partners<Real>(records, index, Arch{});
+  [[gnu::always_inline]] static PartnerPositions<Real> positions(const Kinematics* records,
+                                                                 const std::int32_t* index) {
+    return load_positions<Real>(records, index, Arch{});
+  }
+  [[gnu::always_inline]] static PartnerMotion<Real> motion(const Kinematics* records,
+                                                           const std::int32_t* index) {
+    return load_motion<Real>(records, index, Arch{});
   }
 
   static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
@@ -410,8 +451,10 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
 
   for (std::size_t k = begin; k < end; k += L::width) {
     prefetch_records_ahead<L::width>(args, pairs.first[k]);
-    const PartnerLanes<Real> i = L::partner(args.kinematics, &pairs.first[k]);
-    const PartnerLanes<Real> j = L::partner(args.kinematics, &pairs.second[k]);
+    // The positions first: a batch with no pair in contact needs no more (on
+    // shear8k 765 of its 3666 batches).
+    const PartnerPositions<Real> i = L::positions(args.kinematics, &pairs.first[k]);
+    const PartnerPositions<Real> j = L::positions(args.kinematics, &pairs.second[k]);
     // Separation x_j − x_i under the pair's periodic image.
     const Real dx = j.position_x - i.position_x + L::load(&pairs.shift_x[k]);
     const Real dy = j.position_y - i.position_y;
@@ -438,6 +481,8 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
       continue;
     }
 
+    const PartnerMotion<Real> i_motion = L::motion(args.kinematics, &pairs.first[k]);
+    const PartnerMotion<Real> j_motion = L::motion(args.kinematics, &pairs.second[k]);
     const Real distance = sqrt(max(distance_squared, Real(1e-300)));
     const Real inverse_distance = Real(1.0) / distance;
     ContactInput<Real> in;
@@ -450,12 +495,15 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     // u = v_i − v_j + (r_i' ω_i + r_j' ω_j) × n, with lever arms r' = r − δ/2.
     const Real lever_i = i.radius - half_overlap;
     const Real lever_j = j.radius - half_overlap;
-    const Real spin_x = lever_i * i.spin_x + lever_j * j.spin_x;
-    const Real spin_y = lever_i * i.spin_y + lever_j * j.spin_y;
-    const Real spin_z = lever_i * i.spin_z + lever_j * j.spin_z;
-    in.velocity_x = i.velocity_x - j.velocity_x + spin_y * in.normal_z - spin_z * in.normal_y;
-    in.velocity_y = i.velocity_y - j.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
-    in.velocity_z = i.velocity_z - j.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
+    const Real spin_x = lever_i * i_motion.spin_x + lever_j * j_motion.spin_x;
+    const Real spin_y = lever_i * i_motion.spin_y + lever_j * j_motion.spin_y;
+    const Real spin_z = lever_i * i_motion.spin_z + lever_j * j_motion.spin_z;
+    in.velocity_x =
+        i_motion.velocity_x - j_motion.velocity_x + spin_y * in.normal_z - spin_z * in.normal_y;
+    in.velocity_y =
+        i_motion.velocity_y - j_motion.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
+    in.velocity_z =
+        i_motion.velocity_z - j_motion.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
 
     const ContactCoefficients<Real> coefficients =
         load_pair_coefficients<Real>(pairs, *args.materials, k);

@@ -75,7 +75,7 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
   for (std::size_t k = begin; k < end; k += L::width) {
     const std::int32_t* particle = &candidates.particle[k];
     const std::size_t valid = real_end > k ? std::min(L::width, real_end - k) : 0;
-    const PartnerLanes<Real> grain = L::partner(args.kinematics, particle);
+    const PartnerPositions<Real> grain = L::positions(args.kinematics, particle);
     // δ = r − (n·x − offset), the expression wall_contacts() reports.
     const Real overlap =
         grain.radius - (wall_normal_x * grain.position_x + wall_normal_y * grain.position_y +
@@ -94,18 +94,19 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
       continue;
     }
 
+    const PartnerMotion<Real> motion = L::motion(args.kinematics, particle);
     // wall_contact_input(): lever r − δ/2, u = v − v_wall + (r' ω) × n.
     const Real lever = grain.radius - Real(0.5) * select(touching, overlap, zero);
-    const Real spin_x = lever * grain.spin_x, spin_y = lever * grain.spin_y,
-               spin_z = lever * grain.spin_z;
+    const Real spin_x = lever * motion.spin_x, spin_y = lever * motion.spin_y,
+               spin_z = lever * motion.spin_z;
     ContactInput<Real> in;
     in.normal_x = normal_x;
     in.normal_y = normal_y;
     in.normal_z = normal_z;
     in.overlap = overlap;
-    in.velocity_x = grain.velocity_x - wall_velocity_x + spin_y * normal_z - spin_z * normal_y;
-    in.velocity_y = grain.velocity_y - wall_velocity_y + spin_z * normal_x - spin_x * normal_z;
-    in.velocity_z = grain.velocity_z - wall_velocity_z + spin_x * normal_y - spin_y * normal_x;
+    in.velocity_x = motion.velocity_x - wall_velocity_x + spin_y * normal_z - spin_z * normal_y;
+    in.velocity_y = motion.velocity_y - wall_velocity_y + spin_z * normal_x - spin_x * normal_z;
+    in.velocity_z = motion.velocity_z - wall_velocity_z + spin_x * normal_y - spin_y * normal_x;
     const ContactCoefficients<Real> coefficients = load_coefficients<Real>(candidates, k);
 
     // wall_law(): grains with μ = 0 take the normal-only law and keep a zero
