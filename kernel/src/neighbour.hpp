@@ -35,7 +35,7 @@ struct CellGrid {
 // period is shorter than three cutoffs (minimum image would then be ambiguous).
 CellGrid make_grid(const ParticleStore& particles, const Box& box, double cutoff);
 
-// Throws std::invalid_argument naming the first id used twice.
+// Throws std::invalid_argument naming the smallest id used twice.
 void require_unique_ids(const ParticleStore& particles);
 
 // Wraps x positions into [0, length_x) for a periodic box.

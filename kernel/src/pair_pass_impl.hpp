@@ -19,10 +19,10 @@
 namespace gouge::detail {
 
 // One partner of each pair in a batch, as lanes: where it is, and how it
-// moves, loaded apart, since a batch with no pair in contact needs only the first.
+// moves, loaded separately, since a batch with no pair in contact needs only the first.
 template <class Real>
 struct PartnerPositions {
-  Real position_x, position_y, position_z, radius;
+  Real x, y, z, radius;  // m
 };
 template <class Real>
 struct PartnerMotion {
@@ -173,7 +173,7 @@ template <class Real, class Arch>
     return {c[0], c[1], c[2], c[3]};
   } else {
     PartnerPositions<Real> p;
-    Real* const fields[4] = {&p.position_x, &p.position_y, &p.position_z, &p.radius};
+    Real* const fields[4] = {&p.x, &p.y, &p.z, &p.radius};
     load_fields(
         records, index,
         [](const Kinematics& k, std::size_t c) {
@@ -452,21 +452,21 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   for (std::size_t k = begin; k < end; k += L::width) {
     prefetch_records_ahead<L::width>(args, pairs.first[k]);
     // The positions first: a batch with no pair in contact needs no more (on
-    // shear8k 765 of its 3666 batches).
-    const PartnerPositions<Real> i = L::positions(args.kinematics, &pairs.first[k]);
-    const PartnerPositions<Real> j = L::positions(args.kinematics, &pairs.second[k]);
+    // shear8k 765 of its 3666 batches of eight).
+    const PartnerPositions<Real> i_position = L::positions(args.kinematics, &pairs.first[k]);
+    const PartnerPositions<Real> j_position = L::positions(args.kinematics, &pairs.second[k]);
     // Separation x_j − x_i under the pair's periodic image.
-    const Real dx = j.position_x - i.position_x + L::load(&pairs.shift_x[k]);
-    const Real dy = j.position_y - i.position_y;
-    const Real dz = j.position_z - i.position_z;
+    const Real dx = j_position.x - i_position.x + L::load(&pairs.shift_x[k]);
+    const Real dy = j_position.y - i_position.y;
+    const Real dz = j_position.z - i_position.z;
     const Real distance_squared = dx * dx + dy * dy + dz * dz;
     // r_i + r_j from the records, as refresh_coefficients() stores it in
     // PairList::radius_sum for the observers: same operands, same bits, and
     // 8 bytes per pair less to stream.
-    const Real radius_sum = i.radius + j.radius;
+    const Real radius_sum = i_position.radius + j_position.radius;
     const auto touching = distance_squared < radius_sum * radius_sum;
 
-    // Pairs within the skin only need nothing more, unless the energy budget
+    // Pairs only within the skin need nothing more, unless the energy budget
     // must see the force of a contact that has just ended.
     if (!track_energy && L::none(touching)) {
       if (args.store_results) {
@@ -493,8 +493,8 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     const Real half_overlap = select(touching, Real(0.5) * in.overlap, zero);
 
     // u = v_i − v_j + (r_i' ω_i + r_j' ω_j) × n, with lever arms r' = r − δ/2.
-    const Real lever_i = i.radius - half_overlap;
-    const Real lever_j = j.radius - half_overlap;
+    const Real lever_i = i_position.radius - half_overlap;
+    const Real lever_j = j_position.radius - half_overlap;
     const Real spin_x = lever_i * i_motion.spin_x + lever_j * j_motion.spin_x;
     const Real spin_y = lever_i * i_motion.spin_y + lever_j * j_motion.spin_y;
     const Real spin_z = lever_i * i_motion.spin_z + lever_j * j_motion.spin_z;

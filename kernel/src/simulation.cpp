@@ -331,7 +331,8 @@ void Simulation::refresh_coefficients() {
       pairs_.friction[k] = c.friction;
     }
   };
-  // Each pair on its own, so shared out among the simulation's threads.
+  // Each pair on its own, so shared out among the simulation's threads (a
+  // rebuild calls this inside the arena already, a restore does not).
   run_in_arena([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs_.count, 4096), refresh_pairs);
   });

@@ -77,9 +77,8 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
     const std::size_t valid = real_end > k ? std::min(L::width, real_end - k) : 0;
     const PartnerPositions<Real> grain = L::positions(args.kinematics, particle);
     // δ = r − (n·x − offset), the expression wall_contacts() reports.
-    const Real overlap =
-        grain.radius - (wall_normal_x * grain.position_x + wall_normal_y * grain.position_y +
-                        wall_normal_z * grain.position_z - offset);
+    const Real overlap = grain.radius - (wall_normal_x * grain.x + wall_normal_y * grain.y +
+                                         wall_normal_z * grain.z - offset);
     const auto touching = overlap > zero;
     // Nobody in contact: nothing to add, and a frictional wall's springs are
     // forgotten. With energy tracked the law still runs, for the force of a

@@ -3,13 +3,16 @@
 // through a binary search of the sorted entries when they are not. Both must
 // give every new pair the same spring, so a run whose ids are spread a billion
 // apart follows the run with the file's ids bit for bit, and so does its
-// energy budget (whose retired part is summed in key order).
+// energy budget (whose retired part is summed in key order). The rebuild also
+// refuses an id used twice, by name.
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sheared_packing.hpp"
 
@@ -56,6 +59,42 @@ TEST(HistoryIds, SparseIdsCarryTheSameHistoryAsDenseOnes) {
 // A repeated id is refused at the rebuild, which names the smallest repeated
 // one: found through one flag per id when the ids are dense, through a sort
 // when they are spread out (kernel/src/neighbour.cpp, require_unique_ids).
+// Builds six grains in a row with these ids and steps once: the error, or "".
+std::string refusal(const std::vector<std::int64_t>& ids) {
+  MaterialTable materials;
+  const int grain = materials.add({"grain", 65e9, 0.25, 2900.0});
+  SimulationSettings settings;
+  settings.time_step = 1e-8;
+  settings.skin = 1e-5;
+  settings.threads = 1;
+  Simulation sim(settings, materials);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    sim.add_particle({{1e-3 * static_cast<double>(k), 0.0, 0.0},
+                      {0.0, 0.0, 0.0},
+                      {0.0, 0.0, 0.0},
+                      1e-4,
+                      grain,
+                      -1,
+                      ids[k]});
+  try {
+    sim.step();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// Ids are ≥ 0 (a negative one asks for the next free id): the extremes are 0
+// and the largest int64, dense near the top, as wide apart as can be otherwise.
+TEST(HistoryIds, RepeatedExtremeIdsAreRefused) {
+  constexpr std::int64_t top = std::numeric_limits<std::int64_t>::max();
+  EXPECT_EQ(refusal({top - 3, top - 1, top, top - 3}),
+            "particle id = " + std::to_string(top - 3) + " is used twice");  // through the flags
+  EXPECT_EQ(refusal({0, top, 5, top}), "particle id = " + std::to_string(top) + " is used twice");
+  EXPECT_EQ(refusal({top - 3, top - 1, top, top - 2}), "");
+  EXPECT_EQ(refusal({0, top, 5, 6}), "");
+}
+
 TEST(HistoryIds, ARepeatedIdIsRefusedByName) {
   for (const std::int64_t stride : {std::int64_t{1}, std::int64_t{1'000'000'007}}) {
     MaterialTable materials;
