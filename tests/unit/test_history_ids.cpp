@@ -59,7 +59,7 @@ TEST(HistoryIds, SparseIdsCarryTheSameHistoryAsDenseOnes) {
 // A repeated id is refused at the rebuild, which names the smallest repeated
 // one: found through one flag per id when the ids are dense, through a sort
 // when they are spread out (kernel/src/neighbour.cpp, require_unique_ids).
-// Builds six grains in a row with these ids and steps once: the error, or "".
+// refusal() builds grains in a row with these ids and steps once: the error, or "".
 std::string refusal(const std::vector<std::int64_t>& ids) {
   MaterialTable materials;
   const int grain = materials.add({"grain", 65e9, 0.25, 2900.0});
@@ -97,29 +97,11 @@ TEST(HistoryIds, RepeatedExtremeIdsAreRefused) {
 
 TEST(HistoryIds, ARepeatedIdIsRefusedByName) {
   for (const std::int64_t stride : {std::int64_t{1}, std::int64_t{1'000'000'007}}) {
-    MaterialTable materials;
-    const int grain = materials.add({"grain", 65e9, 0.25, 2900.0});
-    SimulationSettings settings;
-    settings.time_step = 1e-8;
-    settings.skin = 1e-5;
-    settings.threads = 1;
-    Simulation sim(settings, materials);
-    const std::int64_t ids[] = {9, 7, 5, 11, 7, 5};  // 5 and 7 repeat, 7 first
-    for (int k = 0; k < 6; ++k)
-      sim.add_particle({{1e-3 * k, 0.0, 0.0},
-                        {0.0, 0.0, 0.0},
-                        {0.0, 0.0, 0.0},
-                        1e-4,
-                        grain,
-                        -1,
-                        ids[k] * stride});
-    const std::string expected = "particle id = " + std::to_string(5 * stride) + " is used twice";
-    try {
-      sim.step();
-      ADD_FAILURE() << "ids repeated, stride " << stride << ": no error";
-    } catch (const std::invalid_argument& error) {
-      EXPECT_EQ(error.what(), expected);
-    }
+    // 5 and 7 repeat, 7 first.
+    const std::vector<std::int64_t> ids{9 * stride,  7 * stride, 5 * stride,
+                                        11 * stride, 7 * stride, 5 * stride};
+    EXPECT_EQ(refusal(ids), "particle id = " + std::to_string(5 * stride) + " is used twice")
+        << "stride " << stride;
   }
 }
 
