@@ -1,6 +1,7 @@
 #include "gouge/particles.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <tuple>
@@ -32,7 +33,16 @@ void ParticleStore::append(const ParticleSpec& spec, double density) {
       !spec.angular_velocity.allFinite()) {
     throw std::invalid_argument("particle position, velocity and angular velocity must be finite");
   }
+  // The largest int64 is no id: the next free one would not exist.
+  constexpr std::int64_t largest_id = std::numeric_limits<std::int64_t>::max() - 1;
+  if (spec.id > largest_id)
+    throw std::invalid_argument("particle id = " + std::to_string(spec.id) +
+                                " is out of range; allowed: 0 to " + std::to_string(largest_id) +
+                                ", or < 0 for the next free id");
   const std::int64_t identifier = spec.id >= 0 ? spec.id : next_id_;
+  if (identifier > largest_id)
+    throw std::invalid_argument("no free particle id is left (the largest is " +
+                                std::to_string(largest_id) + ")");
   next_id_ = std::max(next_id_, identifier + 1);
   const bool rigid_member = spec.group >= 0;
   const double mass =

@@ -68,15 +68,15 @@ std::string refusal(const std::vector<std::int64_t>& ids) {
   settings.skin = 1e-5;
   settings.threads = 1;
   Simulation sim(settings, materials);
-  for (std::size_t k = 0; k < ids.size(); ++k)
-    sim.add_particle({{1e-3 * static_cast<double>(k), 0.0, 0.0},
-                      {0.0, 0.0, 0.0},
-                      {0.0, 0.0, 0.0},
-                      1e-4,
-                      grain,
-                      -1,
-                      ids[k]});
   try {
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      sim.add_particle({{1e-3 * static_cast<double>(k), 0.0, 0.0},
+                        {0.0, 0.0, 0.0},
+                        {0.0, 0.0, 0.0},
+                        1e-4,
+                        grain,
+                        -1,
+                        ids[k]});
     sim.step();
   } catch (const std::invalid_argument& error) {
     return error.what();
@@ -84,10 +84,16 @@ std::string refusal(const std::vector<std::int64_t>& ids) {
   return "";
 }
 
-// Ids are ≥ 0 (a negative one asks for the next free id): the extremes are 0
-// and the largest int64, dense near the top, as wide apart as can be otherwise.
+// Ids are ≥ 0 (a negative one asks for the next free id) and below the largest
+// int64 (which would leave no next free id): the extremes are 0 and the
+// largest allowed, dense near the top, as wide apart as can be otherwise.
 TEST(HistoryIds, RepeatedExtremeIdsAreRefused) {
-  constexpr std::int64_t top = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t top = std::numeric_limits<std::int64_t>::max() - 1;
+  EXPECT_EQ(refusal({0, top + 1}), "particle id = " + std::to_string(top + 1) +
+                                       " is out of range; allowed: 0 to " + std::to_string(top) +
+                                       ", or < 0 for the next free id");
+  EXPECT_EQ(refusal({top, -1}),
+            "no free particle id is left (the largest is " + std::to_string(top) + ")");
   EXPECT_EQ(refusal({top - 3, top - 1, top, top - 3}),
             "particle id = " + std::to_string(top - 3) + " is used twice");  // through the flags
   EXPECT_EQ(refusal({0, top, 5, top}), "particle id = " + std::to_string(top) + " is used twice");
