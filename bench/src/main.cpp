@@ -25,9 +25,7 @@ using gouge::ForceKernel;
 
 constexpr std::int64_t warm_up_steps = 200;
 
-void report_phases(benchmark::State& state, const gouge::Simulation& simulation,
-                   double grain_steps) {
-  const gouge::PhaseTimes& t = simulation.phase_times();
+void report_phases(benchmark::State& state, const gouge::PhaseTimes& t, double grain_steps) {
   const double to_ns = 1e9 / grain_steps;
   state.counters["ns_per_grain_step"] = t.total() * to_ns;
   state.counters["integrate_ns"] = t.integrate * to_ns;
@@ -44,18 +42,27 @@ std::size_t grain_count(const gouge::Simulation& simulation) {
   return grains;
 }
 
-// Steps shear8k once per benchmark iteration after a warm-up; phase times
-// cover the timed steps only. Returns the number of timed steps.
-std::int64_t time_steps(benchmark::State& state, gouge::Simulation& simulation) {
+// The timed steps and their phase times.
+struct TimedSteps {
+  std::int64_t steps = 0;
+  gouge::PhaseTimes times;
+};
+
+// Steps shear8k once per benchmark iteration after a warm-up, as a run steps
+// between observations: without the per-pair results, and so without writing
+// the store's motion (Simulation::PairResults). Then one step more, untimed,
+// that keeps them, for what the benchmark reads afterwards.
+TimedSteps time_steps(benchmark::State& state, gouge::Simulation& simulation) {
   simulation.run(warm_up_steps);
   simulation.reset_phase_times();
-  std::int64_t steps = 0;
-  // As a run steps between observations: without the per-pair results.
+  TimedSteps timed;
   for (auto _ : state) {
     simulation.step(gouge::Simulation::PairResults::skip);
-    ++steps;
+    ++timed.steps;
   }
-  return steps;
+  timed.times = simulation.phase_times();
+  simulation.step();
+  return timed;
 }
 
 // One full step of shear8k: the figure everybody quotes. Args: threads, tiles in x.
@@ -65,10 +72,11 @@ void shear8k_step(benchmark::State& state, ForceKernel kernel) {
   options.tiles_x = static_cast<int>(state.range(1));
   options.force_kernel = kernel;
   auto simulation = gouge::bench::make_shear8k(options);
-  const std::int64_t steps = time_steps(state, *simulation);
+  const TimedSteps timed = time_steps(state, *simulation);
+  const std::int64_t steps = timed.steps;
   const double grain_steps =
       static_cast<double>(steps) * static_cast<double>(grain_count(*simulation));
-  report_phases(state, *simulation, grain_steps);
+  report_phases(state, timed.times, grain_steps);
   state.counters["grains"] = static_cast<double>(grain_count(*simulation));
   state.counters["threads"] = static_cast<double>(options.threads);
   state.SetItemsProcessed(steps * static_cast<std::int64_t>(grain_count(*simulation)));
@@ -80,9 +88,9 @@ void shear8k_energy(benchmark::State& state) {
   options.threads = static_cast<int>(state.range(0));
   options.track_energy = true;
   auto simulation = gouge::bench::make_shear8k(options);
-  const std::int64_t steps = time_steps(state, *simulation);
-  report_phases(state, *simulation,
-                static_cast<double>(steps) * static_cast<double>(grain_count(*simulation)));
+  const TimedSteps timed = time_steps(state, *simulation);
+  report_phases(state, timed.times,
+                static_cast<double>(timed.steps) * static_cast<double>(grain_count(*simulation)));
 }
 
 // The contact kernel alone: pairs and contacts per second in the force pass.
@@ -91,8 +99,9 @@ void contact_kernel(benchmark::State& state, ForceKernel kernel) {
   options.threads = 1;
   options.force_kernel = kernel;
   auto simulation = gouge::bench::make_shear8k(options);
-  const std::int64_t steps = time_steps(state, *simulation);
-  const double seconds = simulation->phase_times().force;
+  const TimedSteps timed = time_steps(state, *simulation);
+  const std::int64_t steps = timed.steps;
+  const double seconds = timed.times.force;
   const double contacts = static_cast<double>(simulation->contact_count());
   const double pairs = static_cast<double>(simulation->pairs().count);
   state.counters["contacts_per_second"] = contacts * static_cast<double>(steps) / seconds;

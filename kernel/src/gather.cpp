@@ -18,11 +18,10 @@ namespace gouge {
 namespace {
 
 // Particle q's force and torque: its own sum, then its cross slots (pairs of
-// other blocks) in slot order (PairList::first_sum), stored.
-inline void sum_and_store(const ParticleSum* sums, const std::uint32_t* cross_begin,
-                          const std::uint32_t* cross_sums, double* const force_out[3],
-                          double* const torque_out[3], std::size_t q, double force[3],
-                          double torque[3]) {
+// other blocks) in slot order (PairList::first_sum).
+inline void sum_of(const ParticleSum* sums, const std::uint32_t* cross_begin,
+                   const std::uint32_t* cross_sums, std::size_t q, double force[3],
+                   double torque[3]) {
   const ParticleSum& own = sums[q];
   double fx = own.force_x, fy = own.force_y, fz = own.force_z;
   double tx = own.torque_x, ty = own.torque_y, tz = own.torque_z;
@@ -37,6 +36,10 @@ inline void sum_and_store(const ParticleSum* sums, const std::uint32_t* cross_be
   }
   force[0] = fx, force[1] = fy, force[2] = fz;
   torque[0] = tx, torque[1] = ty, torque[2] = tz;
+}
+
+inline void store_force(double* const force_out[3], double* const torque_out[3], std::size_t q,
+                        const double force[3], const double torque[3]) {
   for (int axis = 0; axis < 3; ++axis) {
     force_out[axis][q] = force[axis];
     torque_out[axis][q] = torque[axis];
@@ -53,7 +56,7 @@ double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::siz
   const double half_step = 0.5 * dt;
   for (std::size_t q = begin; q < end; ++q) {
     double force[3], torque[3];
-    sum_and_store(a.sums, a.cross_begin, a.cross_sums, a.force, a.torque, q, force, torque);
+    sum_of(a.sums, a.cross_begin, a.cross_sums, q, force, torque);
     // This pass's record: x(t + dt) and the half-step velocities. Once q is
     // gathered no pair reads its record again this pass (it is not late), so
     // the next step's first half can take its place.
@@ -62,9 +65,12 @@ double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::siz
     const double radius = record.radius;
     const double inverse_mass = record.inverse_mass, inverse_inertia = record.inverse_inertia;
     const Velocities v = half_kick(record, half_step, force, torque);
-    a.velocity[0][q] = v.vx, a.velocity[1][q] = v.vy, a.velocity[2][q] = v.vz;
-    a.spin[0][q] = v.wx, a.spin[1][q] = v.wy, a.spin[2][q] = v.wz;
-    a.position[0][q] = x, a.position[1][q] = y, a.position[2][q] = z;
+    if (a.store_motion) {
+      store_force(a.force, a.torque, q, force, torque);
+      a.velocity[0][q] = v.vx, a.velocity[1][q] = v.vy, a.velocity[2][q] = v.vz;
+      a.spin[0][q] = v.wx, a.spin[1][q] = v.wy, a.spin[2][q] = v.wz;
+      a.position[0][q] = x, a.position[1][q] = y, a.position[2][q] = z;
+    }
     // The next step's first half, ahead (integrate.cpp does the same from the store).
     const Kinematics next =
         first_half(v, x, y, z, radius, inverse_mass, inverse_inertia, dt, force, torque);
@@ -77,7 +83,7 @@ double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::siz
 
 }  // namespace detail
 
-detail::GatherArguments Simulation::gather_arguments() {
+detail::GatherArguments Simulation::gather_arguments(bool store_motion) {
   ParticleStore& p = particles_;
   return {pairs_.sums.data(),
           pairs_.cross_begin.data(),
@@ -89,7 +95,8 @@ detail::GatherArguments Simulation::gather_arguments() {
           {p.position_x.data(), p.position_y.data(), p.position_z.data()},
           {built_x_.data(), built_y_.data(), built_z_.data()},
           kinematics_.data(),
-          settings_.time_step};
+          settings_.time_step,
+          store_motion};
 }
 
 void Simulation::gather_forces(std::size_t begin, std::size_t end) {
@@ -97,9 +104,10 @@ void Simulation::gather_forces(std::size_t begin, std::size_t end) {
   double* const force[3] = {p.force_x.data(), p.force_y.data(), p.force_z.data()};
   double* const torque[3] = {p.torque_x.data(), p.torque_y.data(), p.torque_z.data()};
   double f[3], t[3];
-  for (std::size_t q = begin; q < end; ++q)
-    sum_and_store(pairs_.sums.data(), pairs_.cross_begin.data(), pairs_.cross_sums.data(), force,
-                  torque, q, f, t);
+  for (std::size_t q = begin; q < end; ++q) {
+    sum_of(pairs_.sums.data(), pairs_.cross_begin.data(), pairs_.cross_sums.data(), q, f, t);
+    store_force(force, torque, q, f, t);
+  }
 }
 
 }  // namespace gouge

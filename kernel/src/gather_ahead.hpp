@@ -1,8 +1,8 @@
 #pragma once
 // The end of a step for a run of free grains, and the next step's first half
 // (Simulation::grains_ahead_): each grain's force and torque (its sum plus its
-// cross slots, stored), the second half-kick (velocities stored), its position
-// stored from its record, then v' = v + ½ dt F/m, ω' = ω + ½ dt τ/I,
+// cross slots), the second half-kick, its position from its record (these
+// five stored when GatherArguments::store_motion), then v' = v + ½ dt F/m, ω' = ω + ½ dt τ/I,
 // x' = x + dt v' into its record. One implementation per instruction set that
 // has one: scalar (gather.cpp) and AVX-512 (gather_avx512.cpp), the same
 // operations in the same order, so the same bits.
@@ -29,6 +29,9 @@ struct GatherArguments {
   const double* built[3];            // m, positions at the last build
   Kinematics* records;               // in: this step's; out: the next step's first half
   double time_step;                  // s
+  // Whether force, torque, velocity, spin and position are stored (false on a
+  // step that skips its results: Simulation::PairResults).
+  bool store_motion;
 };
 
 // Grains [begin, end); returns the larger of `largest` and their next

@@ -61,17 +61,21 @@ double gather_ahead_avx512(const GatherArguments& arguments, std::size_t begin, 
     const __m512d inverse_mass = record[7], inverse_inertia = record[11];
     __m512d next[12];
     for (int axis = 0; axis < 3; ++axis) {
-      _mm512_storeu_pd(a.force[axis] + q, force[axis]);
-      _mm512_storeu_pd(a.torque[axis] + q, torque[axis]);
-      _mm512_storeu_pd(a.position[axis] + q, record[axis]);
+      if (a.store_motion) {
+        _mm512_storeu_pd(a.force[axis] + q, force[axis]);
+        _mm512_storeu_pd(a.torque[axis] + q, torque[axis]);
+        _mm512_storeu_pd(a.position[axis] + q, record[axis]);
+      }
       // ½ dt F/m and ½ dt τ/I, evaluated as half_kick does: (½ dt · F) · (1/m).
       const __m512d kick = _mm512_mul_pd(_mm512_mul_pd(half_step, force[axis]), inverse_mass);
       const __m512d turn = _mm512_mul_pd(_mm512_mul_pd(half_step, torque[axis]), inverse_inertia);
       // v(t + dt) from the half-step record, then the next half-step velocities.
       const __m512d velocity = _mm512_add_pd(record[4 + axis], kick);
       const __m512d spin = _mm512_add_pd(record[8 + axis], turn);
-      _mm512_storeu_pd(a.velocity[axis] + q, velocity);
-      _mm512_storeu_pd(a.spin[axis] + q, spin);
+      if (a.store_motion) {
+        _mm512_storeu_pd(a.velocity[axis] + q, velocity);
+        _mm512_storeu_pd(a.spin[axis] + q, spin);
+      }
       next[4 + axis] = _mm512_add_pd(velocity, kick);
       next[8 + axis] = _mm512_add_pd(spin, turn);
       next[axis] = _mm512_add_pd(record[axis], _mm512_mul_pd(dt, next[4 + axis]));

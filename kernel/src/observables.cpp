@@ -12,6 +12,7 @@
 namespace gouge {
 
 double Simulation::kinetic_energy() const {
+  require_current_store("kinetic_energy()");
   const ParticleStore& p = particles_;
   double energy = 0.0;
   for (std::size_t q = 0; q < p.size(); ++q) {
@@ -27,6 +28,7 @@ double Simulation::kinetic_energy() const {
 }
 
 Eigen::Vector3d Simulation::momentum() const {
+  require_current_store("momentum()");
   const ParticleStore& p = particles_;
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (std::size_t q = 0; q < p.size(); ++q) {
@@ -37,6 +39,7 @@ Eigen::Vector3d Simulation::momentum() const {
 }
 
 double Simulation::pair_overlap(std::size_t k) const {
+  require_current_store("pair_overlap()");
   return pairs_.radius_sum[k] - std::sqrt(detail::pair_distance_squared(pairs_, particles_, k));
 }
 
@@ -50,6 +53,7 @@ std::span<const PairResult> Simulation::pair_results(const char* reader) const {
 }
 
 ContactEnergy<double> Simulation::stored_energy() const {
+  require_current_store("elastic_energy()");
   const ParticleStore& p = particles_;
   ContactEnergy<double> total{0.0, 0.0};
   const auto add = [&](const ContactEnergy<double>& energy) {

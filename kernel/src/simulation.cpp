@@ -89,7 +89,16 @@ Simulation::Simulation(const SimulationSettings& settings, MaterialTable materia
 
 Simulation::~Simulation() = default;
 
+void Simulation::require_current_store(const char* reader) const {
+  if (!store_current_) {
+    throw std::logic_error(std::string("Simulation::") + reader +
+                           ": the particle store is not current after a step that skipped "
+                           "its results (PairResults::skip); step with PairResults::keep first");
+  }
+}
+
 void Simulation::set_threads(int threads) {
+  require_current_store("set_threads()");
   if (threads < 0)
     throw std::invalid_argument("threads = " + std::to_string(threads) +
                                 " is out of range; allowed: >= 0");
@@ -110,12 +119,14 @@ void Simulation::set_force_kernel(ForceKernel kernel) {
 }
 
 void Simulation::set_time_step(double time_step) {
+  require_current_store("set_time_step()");
   require_positive(time_step, "time_step", "s");
   settings_.time_step = time_step;
   grains_ahead_ = false;  // done ahead with the old one
 }
 
 std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
+  require_current_store("add_particle()");
   if (spec.material < 0 || spec.material >= materials_.size()) {
     throw std::invalid_argument("particle material = " + std::to_string(spec.material) +
                                 " is not a material index (have " +
@@ -137,6 +148,7 @@ std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
 }
 
 void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
+  require_current_store("remove_particles()");
   // One pass over the particles, however many are removed (a breakage pass
   // removes many parents at once).
   std::vector<bool> remove(particles_.size(), false);
@@ -232,6 +244,7 @@ std::int64_t Simulation::index_of(std::int64_t identifier) const {
 }
 
 void Simulation::invalidate() {
+  require_current_store("invalidate()");
   pair_results_current_ = false;
   rebuild_due_ = true;
   forces_due_ = true;
@@ -366,6 +379,7 @@ void Simulation::run(std::int64_t steps) {
 }
 
 void Simulation::compute_forces() {
+  require_current_store("compute_forces()");
   if (rebuild_due_ || walls_moved()) rebuild();
   forces_and_gather(false, PairResults::keep);
   update_groups_after_forces(false);
@@ -420,7 +434,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const detail::WallPassFunction wall_pass = detail::wall_pass_function(kernel_);
   // A run of free grains: their forces, and when the step finishes, its end and
   // the next step's first half (gather_ahead.hpp), raising `largest` to their moves.
-  const detail::GatherArguments gather_args = gather_arguments();
+  // A step that skips its results leaves the store's motion unwritten (PairResults).
+  const bool store_motion = !advance || results == PairResults::keep;
+  const detail::GatherArguments gather_args = gather_arguments(store_motion);
   const detail::GatherAheadFunction gather_ahead = detail::gather_ahead_function(kernel_);
   const auto gather_grains = [&](std::size_t from, std::size_t to, double& largest) {
     if (advance)
@@ -479,6 +495,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   kinematics_current_ = false;  // the gather changed velocities
   grains_ahead_ = advance;      // and, after a step, did the grains' next first half
   pair_results_current_ = results == PairResults::keep;
+  store_current_ = store_motion;
   // The phase split: the slowest slice's gathering inside the pass counts as gather.
   double gather_in_pass = 0.0;
   for (double seconds : slice_gather_seconds_)

@@ -11,6 +11,7 @@
 namespace gouge {
 
 KernelState Simulation::save_state() const {
+  require_current_store("save_state()");
   KernelState state;
   state.particles = particles_;
   const auto real = [&](const auto& array) {
@@ -131,6 +132,7 @@ void Simulation::restore_state(const KernelState& state) {
     force_fields.push_back(last);
   }
 
+  store_current_ = true;  // the state's store is whole
   particles_ = state.particles;
   walls_ = state.walls;
   groups_ = state.groups;

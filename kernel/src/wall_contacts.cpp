@@ -17,6 +17,7 @@
 namespace gouge {
 
 void Simulation::wall_contacts(std::vector<WallContact>& contacts) const {
+  require_current_store("wall_contacts()");
   if (forces_due_) {
     throw std::logic_error(
         "Simulation::wall_contacts: particles or walls changed since the last force pass; "

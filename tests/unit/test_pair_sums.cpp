@@ -3,12 +3,15 @@
 // against an independent sum: every particle's force and torque rebuilt from
 // the per-pair results (each pair once per partner, by the gather lists) and
 // the wall contacts, on a packing cut into several blocks. And skipping the
-// per-pair results (Simulation::PairResults::skip) changes nothing else.
+// per-pair results and the store's motion (Simulation::PairResults::skip)
+// changes nothing else, once a step keeps them again.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sheared_packing.hpp"
@@ -95,14 +98,25 @@ TEST(PairResults, SkippingThemChangesNothingElse) {
   }
   EXPECT_TRUE(keep->pair_results_current());
   EXPECT_FALSE(skip->pair_results_current());
-  expect_bitwise_equal(*keep, *skip);
-  const EnergyBudget budget_keep = keep->energy_budget(), budget_skip = skip->energy_budget();
-  EXPECT_EQ(std::memcmp(&budget_keep, &budget_skip, sizeof budget_keep), 0);
+  // The skipping run's store is not current, and says so to its readers.
+  EXPECT_TRUE(keep->store_current());
+  EXPECT_FALSE(skip->store_current());
+  EXPECT_THROW((void)std::as_const(*skip).particles(), std::logic_error);
+  EXPECT_THROW(skip->particles(), std::logic_error);
+  EXPECT_THROW((void)skip->kinetic_energy(), std::logic_error);
+  EXPECT_THROW((void)skip->energy_budget(), std::logic_error);
+  EXPECT_THROW((void)skip->save_state(), std::logic_error);
+  EXPECT_THROW(skip->compute_forces(), std::logic_error);
 
-  // One step that keeps them: the same results as a run that kept them all along.
+  // One step that keeps them: the same store, budget and results as a run
+  // that kept them all along.
   keep->step();
   skip->step();
   ASSERT_TRUE(skip->pair_results_current());
+  ASSERT_TRUE(skip->store_current());
+  expect_bitwise_equal(*keep, *skip);
+  const EnergyBudget budget_keep = keep->energy_budget(), budget_skip = skip->energy_budget();
+  EXPECT_EQ(std::memcmp(&budget_keep, &budget_skip, sizeof budget_keep), 0);
   const PairList &a = keep->pairs(), &b = skip->pairs();
   ASSERT_EQ(a.count, b.count);
   EXPECT_EQ(std::memcmp(a.results.data(), b.results.data(), a.count * sizeof(PairResult)), 0);
@@ -110,6 +124,7 @@ TEST(PairResults, SkippingThemChangesNothingElse) {
   // run(n) keeps them on its last step only.
   skip->run(5);
   EXPECT_TRUE(skip->pair_results_current());
+  EXPECT_TRUE(skip->store_current());
 }
 
 }  // namespace

@@ -19,16 +19,20 @@ namespace gouge::test {
 namespace {
 
 // ~1900 sheared grains at two threads, 600 steps with several rebuilds: one
-// simulation steps on from what each gather did ahead, the other takes write
-// access to the store before every step, so that it integrates from the store.
+// simulation steps on from what each gather did ahead (skipping its results,
+// so its store is not written), the other takes write access to the store
+// before every step, so that it integrates from the store (which its steps,
+// keeping their results, write).
 TEST(StepAhead, IntegratingFromTheStoreGivesTheSameBits) {
   auto ahead = sheared_packing(2);
   auto from_store = sheared_packing(2);
   for (int s = 0; s < 600; ++s) {
     ahead->step(Simulation::PairResults::skip);
     [[maybe_unused]] ParticleStore& store = from_store->particles();
-    from_store->step(Simulation::PairResults::skip);
+    from_store->step(Simulation::PairResults::keep);
   }
+  ahead->step();
+  from_store->step();
   EXPECT_GT(ahead->phase_times().rebuilds, 3);
   EXPECT_GT(ahead->contact_count(), 2000);
   expect_bitwise_equal(*ahead, *from_store);

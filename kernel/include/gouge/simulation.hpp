@@ -114,6 +114,15 @@ class Simulation {
   // sixth of a step, so a step may skip it (PairResults::skip) when nobody
   // reads the results before the next step. run(n) skips it on all but its
   // last step; compute_forces() always writes it.
+  //
+  // A step that skips its results also leaves the particle store's motion
+  // unwritten: the free grains' positions, velocities, spins, forces and
+  // torques, which the trajectory does not read (the pass and the gather work
+  // from their own records). They are current again after the next step that
+  // keeps its results; until then whatever reads or edits the store (particles(),
+  // the observables, save_state(), set-up, compute_forces()) throws
+  // std::logic_error. Writing them every step cost shear8k 4% of a step at one
+  // thread, 10% at two and 11% at 128k grains (rounds alternating in one process).
   enum class PairResults { keep, skip };
   void step(PairResults results = PairResults::keep);
   void run(std::int64_t steps);
@@ -123,6 +132,9 @@ class Simulation {
   // Whether pairs().results hold the last force pass's contacts (false after
   // a step that skipped them, or once the particles changed).
   bool pair_results_current() const { return pair_results_current_; }
+  // Whether the particle store holds the last step's motion (false after a
+  // step that skipped its results).
+  bool store_current() const { return store_current_; }
   // The last force pass's result of each pair (pairs().count of them), for
   // readers of single contacts; throws std::logic_error naming `reader` when
   // they are not current.
@@ -140,10 +152,14 @@ class Simulation {
   // State. The writable store is taken as edited: the next step integrates from
   // it rather than from what the last step's gather did ahead (grains_ahead_).
   ParticleStore& particles() {
+    require_current_store("particles()");
     grains_ahead_ = false;
     return particles_;
   }
-  const ParticleStore& particles() const { return particles_; }
+  const ParticleStore& particles() const {
+    require_current_store("particles()");
+    return particles_;
+  }
   const PairList& pairs() const { return pairs_; }
   std::vector<PlanarWall>& walls() { return walls_; }
   const std::vector<PlanarWall>& walls() const { return walls_; }
@@ -192,10 +208,15 @@ class Simulation {
   std::array<int, 3> wall_spring_fields(int wall) const;
 
   // Rebuilds the neighbour list now (wrapping, reordering, history transfer).
-  void rebuild_neighbours() { rebuild(); }
+  void rebuild_neighbours() {
+    require_current_store("rebuild_neighbours()");
+    rebuild();
+  }
 
  private:
   void rebuild();
+  // Throws std::logic_error naming `reader` unless store_current().
+  void require_current_store(const char* reader) const;
   void refresh_coefficients();
   ContactEnergy<double> stored_energy() const;  // elastic energy in pair and wall contacts
   void pack_kinematics();
@@ -210,7 +231,7 @@ class Simulation {
   void assign_wall_candidates();
   // What the gather that finishes a step reads and writes (kernel/src/gather_ahead.hpp),
   // valid for one force pass.
-  detail::GatherArguments gather_arguments();
+  detail::GatherArguments gather_arguments(bool store_motion);
   // Only the forces and torques of particles [begin, end) (kernel/src/gather.cpp):
   // rigid members, and free grains in a force pass that does not finish a step.
   void gather_forces(std::size_t begin, std::size_t end);
@@ -245,6 +266,7 @@ class Simulation {
   // What the pair pass reads of each particle, packed every step (kernel/src/kinematics.hpp).
   AlignedVector<detail::Kinematics> kinematics_;
   bool kinematics_current_ = false;  // whether kinematics_ matches the particle arrays
+  bool store_current_ = true;        // see PairResults
   // Whether the last step's gather did the free grains' first half of this
   // step ahead: their records hold x(t + dt) and the half-step velocities, and
   // slice_largest_ and late_largest_ their largest move. The store stays as the
