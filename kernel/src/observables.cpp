@@ -47,7 +47,8 @@ std::span<const PairResult> Simulation::pair_results(const char* reader) const {
   if (!pair_results_current_) {
     throw std::logic_error(std::string(reader) +
                            ": the pair results are not those of the last force pass; call "
-                           "compute_forces(), run(), or step() without PairResults::skip first");
+                           "run(), step() without PairResults::skip, or compute_forces() "
+                           "(after a step that kept its results) first");
   }
   return {pairs_.results.data(), pairs_.count};
 }
@@ -92,6 +93,7 @@ double Simulation::elastic_energy() const {
 }
 
 std::int64_t Simulation::contact_count() const {
+  require_current_store("contact_count()");
   std::int64_t contacts = 0;
   for (std::size_t k = 0; k < pairs_.count; ++k)
     contacts += pair_overlap(k) > 0.0 ? 1 : 0;
@@ -99,6 +101,7 @@ std::int64_t Simulation::contact_count() const {
 }
 
 EnergyBudget Simulation::energy_budget() const {
+  require_current_store("energy_budget()");
   EnergyBudget budget;
   const ContactEnergy<double> stored = stored_energy();
   budget.kinetic = kinetic_energy();

@@ -205,6 +205,7 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
 }
 
 int Simulation::add_wall(const PlanarWall& wall) {
+  require_current_store("add_wall()");  // before anything is added
   const double length = wall.normal.norm();
   if (!(length > 0.0) || !wall.normal.allFinite())
     throw std::invalid_argument("wall '" + wall.name + "' normal must be a finite non-zero vector");

@@ -107,6 +107,9 @@ TEST(PairResults, SkippingThemChangesNothingElse) {
   EXPECT_THROW((void)skip->energy_budget(), std::logic_error);
   EXPECT_THROW((void)skip->save_state(), std::logic_error);
   EXPECT_THROW(skip->compute_forces(), std::logic_error);
+  const std::size_t walls = skip->walls().size();
+  EXPECT_THROW(skip->add_wall(skip->walls().front()), std::logic_error);
+  EXPECT_EQ(skip->walls().size(), walls);  // refused before anything was added
 
   // One step that keeps them: the same store, budget and results as a run
   // that kept them all along.
