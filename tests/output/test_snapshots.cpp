@@ -4,6 +4,10 @@
 // checkpoint.
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <string>
 
 #include "output/output_error.hpp"
 #include "output/run_file.hpp"
@@ -55,6 +59,51 @@ TEST(RunFileSnapshots, WrittenSnapshotsReadBackAfterReopening) {
   expect_same(run.read_snapshot(1), first);
   expect_same(run.read_snapshot(2), second);
   EXPECT_THROW(run.read_snapshot(3), OutputError);
+}
+
+// A run killed while writing a snapshot can leave its group linked but not
+// whole (here: a group with none of its attributes or arrays). Only the newest
+// can be such, and it is newer than the last checkpoint: opened for appending
+// it is dropped, and the resumed run writes it again under the same index;
+// read only it is passed over. The same in an older snapshot is damage.
+TEST(RunFileSnapshots, AnUnfinishedNewestSnapshotIsDroppedAndWrittenAgain) {
+  ScratchDirectory scratch;
+  const SnapshotData first = make_snapshot(7, 3, 1, 0.01, 1000000);
+  const SnapshotData second = make_snapshot(5, 2, 2, 0.02, 2000000);
+  RunFile::create(scratch.path(), RunFileSettings{}).write_snapshot(first.view());
+  const std::filesystem::path file = scratch.path() / "run.h5";
+  const auto add_unfinished = [&](const char* name) {
+    const hid_t h5 = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Gclose(H5Gcreate2(h5, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    H5Fclose(h5);
+  };
+  add_unfinished("/snapshots/000002");
+  {
+    const RunFile run = RunFile::open(scratch.path(), Access::read_only);
+    ASSERT_EQ(run.snapshots().size(), 1u);
+    EXPECT_EQ(run.snapshots()[0].index, 1);
+  }
+  {
+    RunFile run = RunFile::open(scratch.path(), Access::append);
+    ASSERT_EQ(run.snapshots().size(), 1u);
+    EXPECT_EQ(run.write_snapshot(second.view()), 2);
+  }
+  {
+    const RunFile run = RunFile::open(scratch.path(), Access::read_only);
+    ASSERT_EQ(run.snapshots().size(), 2u);
+    expect_same(run.read_snapshot(1), first);
+    expect_same(run.read_snapshot(2), second);
+  }
+
+  // Not the newest: damage, refused by name.
+  add_unfinished("/snapshots/000000");
+  try {
+    RunFile::open(scratch.path(), Access::append);
+    ADD_FAILURE() << "an unreadable older snapshot was accepted";
+  } catch (const OutputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("/snapshots/000000"), std::string::npos) << message;
+  }
 }
 
 TEST(RunFileSnapshots, UncompressedSnapshotsReadBackToo) {

@@ -500,10 +500,7 @@ RunFile RunFile::open(const fs::path& run_directory, Access access) {
   }
 
   const hid_t snapshots = state->snapshots_group.get();
-  for (const std::string& name : detail::link_names(snapshots, file)) {
-    const bool numbered = !name.empty() && std::all_of(name.begin(), name.end(),
-                                                       [](char c) { return c >= '0' && c <= '9'; });
-    if (!numbered) continue;  // not ours; leave it alone
+  const auto read_snapshot = [&](const std::string& name) {
     Handle group = detail::open_group(snapshots, name, file);
     SnapshotSummary summary;
     summary.index = std::stoi(name);
@@ -535,7 +532,38 @@ RunFile RunFile::open(const fs::path& run_directory, Access access) {
       const std::vector<hsize_t> shape = shape_of("tangential_force");
       summary.tangential_components = shape.size() > 1 ? static_cast<int>(shape[1]) : 1;
     }
-    state->snapshots.push_back(std::move(summary));
+    return summary;
+  };
+  // The newest snapshot may be one a run was killed in the middle of writing:
+  // its link reached the file, its group did not. Every snapshot a checkpoint
+  // counts was flushed before the checkpoint was written (Run::write_checkpoint),
+  // so an unreadable one is newer than the last checkpoint, and a resumed run
+  // writes it again. It is dropped (its link removed when the file is open for
+  // appending), not taken for damage: only the newest may be unreadable.
+  const std::vector<std::string> names = detail::link_names(snapshots, file);
+  std::vector<std::string> numbered;
+  for (const std::string& name : names) {
+    if (!name.empty() &&
+        std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      numbered.push_back(name);  // the others are not ours; leave them alone
+  }
+  std::sort(numbered.begin(), numbered.end(),
+            [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
+  for (std::size_t k = 0; k < numbered.size(); ++k) {
+    const std::string& name = numbered[k];
+    if (k + 1 < numbered.size()) {
+      state->snapshots.push_back(read_snapshot(name));
+      continue;
+    }
+    try {
+      state->snapshots.push_back(read_snapshot(name));
+    } catch (const OutputError&) {
+      detail::take_error_detail();
+      if (state->writable) {
+        detail::checked(H5Ldelete(snapshots, name.c_str(), H5P_DEFAULT), file,
+                        "cannot remove the unfinished /snapshots/" + name);
+      }
+    }
   }
   std::sort(state->snapshots.begin(), state->snapshots.end(),
             [](const SnapshotSummary& a, const SnapshotSummary& b) { return a.index < b.index; });
