@@ -40,6 +40,10 @@ Eigen::Vector3d Simulation::momentum() const {
 
 double Simulation::pair_overlap(std::size_t k) const {
   require_current_store("pair_overlap()");
+  return overlap_of(k);
+}
+
+double Simulation::overlap_of(std::size_t k) const {
   return pairs_.radius_sum[k] - std::sqrt(detail::pair_distance_squared(pairs_, particles_, k));
 }
 
@@ -62,7 +66,7 @@ ContactEnergy<double> Simulation::stored_energy() const {
     total.tangential += energy.tangential;
   };
   for (std::size_t k = 0; k < pairs_.count; ++k) {
-    const double overlap = pair_overlap(k);
+    const double overlap = overlap_of(k);
     if (overlap <= 0.0) continue;
     const ContactCoefficients<double> c{pairs_.stiffness[k], pairs_.damping[k],
                                         pairs_.tangential_stiffness_ratio[k],
@@ -96,7 +100,7 @@ std::int64_t Simulation::contact_count() const {
   require_current_store("contact_count()");
   std::int64_t contacts = 0;
   for (std::size_t k = 0; k < pairs_.count; ++k)
-    contacts += pair_overlap(k) > 0.0 ? 1 : 0;
+    contacts += overlap_of(k) > 0.0 ? 1 : 0;
   return contacts;
 }
 

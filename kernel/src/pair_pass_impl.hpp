@@ -102,16 +102,16 @@ struct Lanes<double> {
 };
 
 #if defined(GOUGE_PAIR_PASS_SIMD)
-// Any instruction set: `count` fields of the records, as `field` reads them,
-// through the stack to `into`.
-template <class Real, std::size_t count, class Field>
+// Any instruction set: the records' fields `field` through the stack to `into`.
+template <class Real, std::size_t count>
 [[gnu::always_inline]] inline void load_fields(const Kinematics* records, const std::int32_t* index,
-                                               Field field, Real* const (&into)[count]) {
+                                               double Kinematics::*const (&field)[count],
+                                               Real* const (&into)[count]) {
   constexpr std::size_t width = Real::size;
   alignas(simd_alignment) double columns[count][width];
   for (std::size_t lane = 0; lane < width; ++lane)
     for (std::size_t c = 0; c < count; ++c)
-      columns[c][lane] = field(records[index[lane]], c);
+      columns[c][lane] = records[index[lane]].*field[c];
   for (std::size_t c = 0; c < count; ++c)
     *into[c] = Real::load_aligned(columns[c]);
 }
@@ -173,14 +173,10 @@ template <class Real, class Arch>
     return {c[0], c[1], c[2], c[3]};
   } else {
     PartnerPositions<Real> p;
-    Real* const fields[4] = {&p.x, &p.y, &p.z, &p.radius};
-    load_fields(
-        records, index,
-        [](const Kinematics& k, std::size_t c) {
-          const double values[4] = {k.position_x, k.position_y, k.position_z, k.radius};
-          return values[c];
-        },
-        fields);
+    double Kinematics::*const fields[4] = {&Kinematics::position_x, &Kinematics::position_y,
+                                           &Kinematics::position_z, &Kinematics::radius};
+    Real* const into[4] = {&p.x, &p.y, &p.z, &p.radius};
+    load_fields(records, index, fields, into);
     return p;
   }
 }
@@ -196,16 +192,12 @@ template <class Real, class Arch>
     return {c[0], c[1], c[2], c[4], c[5], c[6]};
   } else {
     PartnerMotion<Real> m;
-    Real* const fields[6] = {&m.velocity_x, &m.velocity_y, &m.velocity_z,
-                             &m.spin_x,     &m.spin_y,     &m.spin_z};
-    load_fields(
-        records, index,
-        [](const Kinematics& k, std::size_t c) {
-          const double values[6] = {k.velocity_x, k.velocity_y, k.velocity_z,
-                                    k.spin_x,     k.spin_y,     k.spin_z};
-          return values[c];
-        },
-        fields);
+    double Kinematics::*const fields[6] = {&Kinematics::velocity_x, &Kinematics::velocity_y,
+                                           &Kinematics::velocity_z, &Kinematics::spin_x,
+                                           &Kinematics::spin_y,     &Kinematics::spin_z};
+    Real* const into[6] = {&m.velocity_x, &m.velocity_y, &m.velocity_z,
+                           &m.spin_x,     &m.spin_y,     &m.spin_z};
+    load_fields(records, index, fields, into);
     return m;
   }
 }

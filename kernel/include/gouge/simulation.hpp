@@ -217,6 +217,8 @@ class Simulation {
   void rebuild();
   // Throws std::logic_error naming `reader` unless store_current().
   void require_current_store(const char* reader) const;
+  // pair_overlap() for callers that have checked the store once for all pairs.
+  double overlap_of(std::size_t k) const;
   void refresh_coefficients();
   ContactEnergy<double> stored_energy() const;  // elastic energy in pair and wall contacts
   void pack_kinematics();

@@ -540,24 +540,19 @@ RunFile RunFile::open(const fs::path& run_directory, Access access) {
   // so an unreadable one is newer than the last checkpoint, and a resumed run
   // writes it again. It is dropped (its link removed when the file is open for
   // appending), not taken for damage: only the newest may be unreadable.
-  const std::vector<std::string> names = detail::link_names(snapshots, file);
   std::vector<std::string> numbered;
-  for (const std::string& name : names) {
+  for (std::string& name : detail::link_names(snapshots, file)) {
     if (!name.empty() &&
         std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      numbered.push_back(name);  // the others are not ours; leave them alone
+      numbered.push_back(std::move(name));  // the others are not ours; leave them alone
   }
   std::sort(numbered.begin(), numbered.end(),
             [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
-  for (std::size_t k = 0; k < numbered.size(); ++k) {
-    const std::string& name = numbered[k];
-    if (k + 1 < numbered.size()) {
-      state->snapshots.push_back(read_snapshot(name));
-      continue;
-    }
+  for (const std::string& name : numbered) {
     try {
       state->snapshots.push_back(read_snapshot(name));
     } catch (const OutputError&) {
+      if (&name != &numbered.back()) throw;
       detail::take_error_detail();
       if (state->writable) {
         detail::checked(H5Ldelete(snapshots, name.c_str(), H5P_DEFAULT), file,
@@ -565,8 +560,6 @@ RunFile RunFile::open(const fs::path& run_directory, Access access) {
       }
     }
   }
-  std::sort(state->snapshots.begin(), state->snapshots.end(),
-            [](const SnapshotSummary& a, const SnapshotSummary& b) { return a.index < b.index; });
   if (detail::link_exists(root, vertex_index_dataset)) {
     state->vertex_index = detail::checked(H5Dopen2(root, vertex_index_dataset, H5P_DEFAULT),
                                           H5Dclose, file, "cannot open /xdmf/vertex_index");
