@@ -17,6 +17,7 @@ add_library(gouge_kernel STATIC
   src/simd.cpp
   src/simulation.cpp
   src/slices.cpp
+  src/thread_balance.cpp
   src/state.cpp
   src/wall_candidates.cpp
   src/wall_contacts.cpp

@@ -19,6 +19,7 @@ add_executable(gouge-unit-tests
   unit/test_remove.cpp
   unit/test_history_ids.cpp
   unit/test_step_ahead.cpp
+  unit/test_thread_balance.cpp
 )
 # The shear8k reference run takes ~15 s; it is an integration test, left out of
 # the sanitizer run (which takes the label "unit").
@@ -26,7 +27,8 @@ add_executable(gouge-integration-tests unit/test_shear8k_reference.cpp)
 target_link_libraries(gouge-integration-tests PRIVATE GTest::gtest_main gouge::kernel gouge_bench_cases)
 gouge_warnings(gouge-integration-tests)
 target_link_libraries(gouge-unit-tests PRIVATE GTest::gtest_main gouge::kernel gouge_bench_cases)
-target_include_directories(gouge-unit-tests PRIVATE unit)
+# kernel/src for the thread balancer, a unit of its own (test_thread_balance.cpp).
+target_include_directories(gouge-unit-tests PRIVATE unit ${PROJECT_SOURCE_DIR}/kernel/src)
 gouge_warnings(gouge-unit-tests)
 
 include(GoogleTest)

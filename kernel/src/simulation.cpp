@@ -104,6 +104,7 @@ void Simulation::set_threads(int threads) {
                                 " is out of range; allowed: >= 0");
   threads_ = threads == 0 ? tbb::info::default_concurrency() : threads;
   grains_ahead_ = false;  // their largest moves are kept per slice
+  thread_shares_.clear();
   arena_ = std::make_unique<ThreadArena>(threads_);
   assign_slices();
 }
@@ -452,6 +453,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // sums are still in cache, the gather of its grains but the late ones
   // (those another thread's block, or a later one, adds to).
   for_each_slice([&](std::size_t index) {
+    const auto slice_start = std::chrono::steady_clock::now();
     const Slice& slice = slices_[index];
     double gather_seconds = 0.0;
     double largest_move = 0.0;  // m², of its grains' next positions
@@ -482,6 +484,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                    [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
+    slice_busy_seconds_[index] = seconds_since(slice_start);
   });
   const auto rest_start = std::chrono::steady_clock::now();
   // The rest, once every block is done: the late grains and members, on this
@@ -504,6 +507,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const double rest = seconds_since(rest_start);
   times_.force += seconds_since(start) - rest - gather_in_pass;
   times_.gather += rest + gather_in_pass;
+  if (advance) balance_slices();
 }
 
 void Simulation::pack_kinematics() {

@@ -4,17 +4,23 @@
 // where the pair pass adds each pair's two contributions.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gouge/simulation.hpp"
+#include "thread_arena.hpp"
 
 namespace gouge {
 
 namespace {
 
 // Free grains per block, at least: blocks are a power of two in number, so
-// that 1, 2, 4, … threads get equal shares. Smaller blocks mean more pairs
+// that 1, 2, 4, … threads start with equal shares (the thread balance may then
+// move blocks, thread_balance.hpp). Smaller blocks mean more pairs
 // across blocks, whose j (or i) contribution takes the cross-slot detour.
 // Since the gather runs inside the force pass, 512 beats 256 (gouge-bench
 // shear8k, fastest of 7 interleaved: 40.5 -> 38.4 ns per grain-step at one
@@ -30,6 +36,30 @@ std::size_t block_count(std::size_t free_grains) {
     count *= 2;
   return count;
 }
+
+// Blocks per thread in proportion to its share, by largest remainder (ties to
+// the lower thread).
+std::vector<std::size_t> blocks_by_share(std::size_t blocks, const std::vector<double>& shares) {
+  const double total = std::accumulate(shares.begin(), shares.end(), 0.0);
+  std::vector<std::size_t> counts(shares.size(), 0);
+  std::vector<double> remainder(shares.size(), 0.0);
+  std::size_t given = 0;
+  for (std::size_t t = 0; t < shares.size(); ++t) {
+    const double exact = static_cast<double>(blocks) * shares[t] / total;
+    counts[t] = static_cast<std::size_t>(exact);
+    remainder[t] = exact - static_cast<double>(counts[t]);
+    given += counts[t];
+  }
+  for (; given < blocks; ++given) {
+    const auto largest = std::max_element(remainder.begin(), remainder.end());
+    ++counts[static_cast<std::size_t>(largest - remainder.begin())];
+    *largest = -1.0;
+  }
+  return counts;
+}
+
+// How often the threads' cut is reconsidered, in steps (thread_balance.hpp).
+constexpr int balance_interval = 64;
 
 }  // namespace
 
@@ -120,7 +150,8 @@ void Simulation::assign_slices() {
     slot_particle.push_back(static_cast<std::uint32_t>(particle));
     return static_cast<std::uint32_t>(n + slot_particle.size() - 1);
   };
-  std::vector<std::uint32_t> slot_block;  // the block that writes each cross slot
+  std::vector<std::uint32_t>& slot_block = cross_slot_block_;
+  slot_block.clear();
   for (std::size_t b = 0; b < count; ++b) {
     Slice& block = blocks_[b];
     block.cross_begin = n + slot_particle.size();
@@ -146,14 +177,36 @@ void Simulation::assign_slices() {
   for (std::size_t slot = 0; slot < slot_particle.size(); ++slot)
     pairs_.cross_sums[fill[slot_particle[slot]]++] = static_cast<std::uint32_t>(n + slot);
 
-  // Each thread a run of whole blocks (equal work per block, so equal shares
-  // when the thread count divides the block count).
-  const std::size_t threads = static_cast<std::size_t>(threads_);
+  // The threads' runs of blocks: by their shares if fixed, else as before if
+  // the blocks are as many, else equal.
+  const bool same_count =
+      slice_blocks_.size() == static_cast<std::size_t>(threads_) &&
+      std::accumulate(slice_blocks_.begin(), slice_blocks_.end(), std::size_t{0}) == count;
+  if (!thread_shares_.empty()) {
+    slice_blocks_ = blocks_by_share(count, thread_shares_);
+  } else if (!same_count) {
+    slice_blocks_ = blocks_by_share(count, std::vector<double>(threads_, 1.0));
+    arena_->balance.reset();
+    std::fill(slice_seconds_.begin(), slice_seconds_.end(), 0.0);
+    passes_since_cut_ = 0;
+  }
+  cut_slices();
+  assign_wall_candidates();
+}
+
+void Simulation::cut_slices() {
+  // Each thread a run of whole blocks, slice_blocks_[t] of them (balance_slices).
+  const std::size_t n = particles_.size();
+  const std::size_t free_count = std::min(free_count_, n);
+  const std::size_t threads = slice_blocks_.size();
+  const std::vector<std::uint32_t>& slot_block = cross_slot_block_;
   slices_.assign(threads, Slice{});
+  std::size_t next_block = 0;
   for (std::size_t t = 0; t < threads; ++t) {
     Slice& slice = slices_[t];
-    slice.block_begin = count * t / threads;
-    slice.block_end = count * (t + 1) / threads;
+    slice.block_begin = next_block;
+    next_block += slice_blocks_[t];
+    slice.block_end = next_block;
     if (slice.block_begin == slice.block_end) continue;  // more threads than blocks
     const Slice& first = blocks_[slice.block_begin];
     const Slice& last = blocks_[slice.block_end - 1];
@@ -168,6 +221,12 @@ void Simulation::assign_slices() {
   }
   slice_largest_.assign(threads, 0.0);
   slice_gather_seconds_.assign(threads, 0.0);
+  slice_busy_seconds_.assign(threads, 0.0);
+  if (slice_seconds_.size() != threads) {
+    // A rebuild keeps the cut and what was measured of it.
+    slice_seconds_.assign(threads, 0.0);
+    passes_since_cut_ = 0;
+  }
 
   // The late grains: those with a cross slot written by a block outside
   // [their thread's first block, their own block]. The late members: those
@@ -210,7 +269,7 @@ void Simulation::assign_slices() {
     widen(free_count, n);
   }
   late_grains_.clear();
-  late_begin_.assign(count + 1, 0);
+  late_begin_.assign(blocks_.size() + 1, 0);
   late_members_.clear();
   late_member_begin_.assign(threads + 1, 0);
   for (std::size_t t = 0; t < threads; ++t) {
@@ -224,7 +283,54 @@ void Simulation::assign_slices() {
       if (late[q]) late_members_.push_back(static_cast<std::uint32_t>(q));
     late_member_begin_[t + 1] = late_members_.size();
   }
-  assign_wall_candidates();
+}
+
+void Simulation::balance_slices() {
+  const std::size_t threads = slices_.size();
+  if (threads < 2 || !thread_shares_.empty()) return;
+  for (std::size_t t = 0; t < threads; ++t)
+    slice_seconds_[t] += slice_busy_seconds_[t];
+  if (++passes_since_cut_ < balance_interval) return;
+  std::vector<std::size_t>& next = arena_->next_cut;
+  next = slice_blocks_;
+  arena_->balance.next_cut(next, slice_seconds_);
+  std::fill(slice_seconds_.begin(), slice_seconds_.end(), 0.0);
+  passes_since_cut_ = 0;
+  if (next == slice_blocks_) return;
+  slice_blocks_.swap(next);
+  recut();
+}
+
+void Simulation::recut() {
+  // The grains' largest moves found ahead (grains_ahead_) were kept per slice:
+  // one slice keeps them all for the new cut.
+  const double largest = *std::max_element(slice_largest_.begin(), slice_largest_.end());
+  cut_slices();
+  slice_largest_[0] = largest;
+}
+
+void Simulation::set_thread_shares(const std::vector<double>& shares) {
+  if (!shares.empty()) {
+    if (shares.size() != static_cast<std::size_t>(threads_))
+      throw std::invalid_argument("thread shares: " + std::to_string(shares.size()) +
+                                  " given for " + std::to_string(threads_) +
+                                  " threads; allowed: one per thread, or none");
+    for (double share : shares)
+      if (!(share >= 0.0) || !std::isfinite(share))
+        throw std::invalid_argument("thread share = " + std::to_string(share) +
+                                    " is out of range; allowed: a finite value >= 0");
+    if (std::accumulate(shares.begin(), shares.end(), 0.0) <= 0.0)
+      throw std::invalid_argument("thread shares are all 0; allowed: at least one > 0");
+  }
+  thread_shares_ = shares;
+  arena_->balance.reset();
+  slice_blocks_ =
+      blocks_by_share(blocks_.size(), shares.empty() ? std::vector<double>(threads_, 1.0) : shares);
+  recut();
+}
+
+std::vector<std::size_t> Simulation::thread_blocks() const {
+  return slice_blocks_;
 }
 
 }  // namespace gouge

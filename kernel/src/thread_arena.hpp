@@ -2,10 +2,11 @@
 // The TBB arena a Simulation runs its parallel loops in, so each simulation
 // uses exactly the threads it was given, whatever else the process runs.
 //
-// The per-step loops (integrate, pair pass, gather) run over fixed slices, one
-// per thread, each a run of whole blocks (slices.cpp): thread t always
-// integrates, computes the pairs of, and gathers the same particles, so what
-// one phase writes the next reads on the same core. Slices change who computes
+// The per-step loops (integrate, pair pass, gather) run over slices, one
+// per thread, each a run of whole blocks (slices.cpp): between recuts of the
+// thread balance (thread_balance.hpp), thread t always integrates, computes the
+// pairs of, and gathers the same particles, so what one phase writes the next
+// reads on the same core. Slices change who computes
 // what, never the result: the blocks, cut without regard to the thread count, fix the
 // order of every sum. What decides the 2-thread speed-up is how much the slices share:
 // with cells ordered z slowest, the two halves of shear8k met on a plane
@@ -16,6 +17,7 @@
 // (gouge-bench shear8k_step, medians in one run).
 
 #include <utility>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -23,12 +25,16 @@
 #include <tbb/task_arena.h>
 
 #include "gouge/simulation.hpp"
+#include "thread_balance.hpp"
 
 namespace gouge {
 
 struct Simulation::ThreadArena {
   explicit ThreadArena(int threads) : arena(threads) {}
   tbb::task_arena arena;
+  // Which thread computes how many blocks, by measurement (Simulation::balance_slices).
+  detail::ThreadBalance balance;
+  std::vector<std::size_t> next_cut;  // its scratch
 };
 
 template <class Body>

@@ -175,7 +175,17 @@ class Simulation {
 
   // Threads and kernel.
   int threads() const { return threads_; }
-  void set_threads(int threads);  // 0: all
+  void set_threads(int threads);  // 0: all (and back to measured thread balance)
+  // Thread balance. Each thread computes a run of whole blocks (kernel/src/slices.cpp),
+  // which never changes the results, only the time. By default the runs are
+  // recut as the simulation steps, so that a thread on a slower or busier core
+  // gets fewer blocks: every 64 steps, if the threads' times differ by more than 8%,
+  // one block moves from the slowest to the fastest on trial, kept if the
+  // slowest got faster (kernel/src/thread_balance.hpp). Shares fix the runs
+  // instead: one non-negative weight per thread, not all zero (blocks go in
+  // proportion); empty: measured again.
+  void set_thread_shares(const std::vector<double>& shares);
+  std::vector<std::size_t> thread_blocks() const;  // the blocks each thread computes now
   ForceKernel force_kernel() const { return kernel_; }
   void set_force_kernel(ForceKernel kernel);
 
@@ -244,6 +254,11 @@ class Simulation {
   template <class Body>
   void for_each_slice(Body&& body);
   void assign_slices();
+  // slices_ and the late particles from blocks_ and slice_blocks_.
+  void cut_slices();
+  // After a step: the threads' times, and every balance_interval steps a new cut.
+  void balance_slices();
+  void recut();  // cut_slices, keeping the grains' largest move found ahead
   // Where the blocks cut the free grains: block b owns grains [bounds[b], bounds[b + 1]).
   std::vector<std::size_t> block_grain_bounds() const;
 
@@ -317,7 +332,13 @@ class Simulation {
   std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
-  std::vector<double> slice_largest_;  // per slice: largest squared move since the build, m²
+  std::vector<double> slice_largest_;       // per slice: largest squared move since the build, m²
+  std::vector<std::size_t> slice_blocks_;   // per thread: how many blocks its slice has
+  std::vector<double> thread_shares_;       // set_thread_shares; empty: measured
+  std::vector<double> slice_busy_seconds_;  // per slice, this pass: its whole body
+  std::vector<double> slice_seconds_;       // per slice: its bodies' time since the last cut
+  int passes_since_cut_ = 0;
+  std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
   };

@@ -1,0 +1,40 @@
+#include "thread_balance.hpp"
+
+#include <algorithm>
+
+namespace gouge::detail {
+
+void ThreadBalance::reset() {
+  on_trial_ = false;
+  rejected_.clear();
+  rejected_for_ = 0;
+}
+
+void ThreadBalance::next_cut(std::vector<std::size_t>& blocks, const std::vector<double>& seconds) {
+  if (blocks.size() < 2) return;
+  const auto [fastest, slowest] = std::minmax_element(seconds.begin(), seconds.end());
+  if (rejected_for_ > 0) --rejected_for_;
+  if (on_trial_) {
+    on_trial_ = false;
+    if (*slowest <= (1.0 - gain) * slowest_before_) return;  // kept
+    rejected_ = blocks;
+    rejected_for_ = patience;
+    blocks = before_;
+    return;
+  }
+  if (*slowest <= (1.0 + imbalance) * *fastest) return;
+  const auto from = static_cast<std::size_t>(slowest - seconds.begin());
+  const auto to = static_cast<std::size_t>(fastest - seconds.begin());
+  if (blocks[from] == 0) return;
+  before_ = blocks;
+  --blocks[from];
+  ++blocks[to];
+  if (rejected_for_ > 0 && blocks == rejected_) {
+    blocks = before_;
+    return;
+  }
+  slowest_before_ = *slowest;
+  on_trial_ = true;
+}
+
+}  // namespace gouge::detail
