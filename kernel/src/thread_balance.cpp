@@ -26,6 +26,11 @@ void ThreadBalance::next_cut(std::vector<std::size_t>& blocks, const std::vector
   const auto from = static_cast<std::size_t>(slowest - seconds.begin());
   const auto to = static_cast<std::size_t>(fastest - seconds.begin());
   if (blocks[from] == 0) return;
+  // Not a move that time per block says overshoots by more than `slack`
+  // (with two blocks, one thread alone; such a trial would cost a whole interval).
+  const double to_after = *fastest * static_cast<double>(blocks[to] + 1) /
+                          static_cast<double>(std::max<std::size_t>(blocks[to], 1));
+  if (to_after >= (1.0 + slack) * *slowest) return;
   before_ = blocks;
   --blocks[from];
   ++blocks[to];

@@ -13,7 +13,9 @@
 // per block: on shear8k at two threads a thread's time is not proportional to
 // its blocks (with the master on the faster vCPU, 5 blocks against 3 took
 // 19.4 ns per grain-step against 22.1 for 4 and 4, which time per block said
-// would be no faster).
+// would be no faster). The model only rules out a move it says overshoots by
+// more than `slack`: the fastest thread, given the block, would be slower than
+// the slowest is now (with two blocks, one thread alone).
 
 #include <cstddef>
 #include <vector>
@@ -25,6 +27,7 @@ class ThreadBalance {
   static constexpr double imbalance = 0.08;
   static constexpr double gain = 0.02;
   static constexpr int patience = 16;
+  static constexpr double slack = 0.05;
 
   // After an interval run with cut `blocks` (blocks per thread, in thread
   // order), in which thread t spent seconds[t] in its slices: the cut to run next, in place.

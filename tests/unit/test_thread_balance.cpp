@@ -43,16 +43,19 @@ std::vector<std::vector<std::size_t>> cuts_run(std::vector<std::size_t> start,
 
 TEST(ThreadBalance, MovesBlocksToTheFasterThreadAndStaysAtTheFastestCut) {
   // One thread 1.5 times slower: 4/4 takes max(4, 6) = 6, 5/3 max(5, 4.5) = 5,
-  // 6/2 max(6, 3) = 6. The fastest cut is 5/3.
+  // 6/2 max(6, 3) = 6. The fastest cut is 5/3, and from there the slower is
+  // thread 0 (5 > 4.5), whose block would make thread 1 take 6: not tried.
   const auto run = cuts_run({4, 4}, {1.0, 1.5}, 60);
   const std::vector<std::size_t> fastest{5, 3};
-  EXPECT_EQ(run[1], fastest);  // one interval to measure, then the move
-  const auto at_fastest = std::count(run.begin() + 1, run.end(), fastest);
-  // From 5/3 the slower is thread 0 (5 > 4.5): it tries 4/4 back, for one
-  // interval, at most once per patience.
-  EXPECT_GE(at_fastest, 59 - (59 / detail::ThreadBalance::patience + 1));
-  for (const auto& cut : run)
-    EXPECT_TRUE(cut == fastest || cut == std::vector<std::size_t>({4, 4}));
+  EXPECT_EQ(run[0], std::vector<std::size_t>({4, 4}));
+  for (std::size_t i = 1; i < run.size(); ++i)
+    EXPECT_EQ(run[i], fastest) << "interval " << i;
+}
+
+TEST(ThreadBalance, TriesNoMoveThatOvershoots) {
+  // Two blocks, one thread 1.5 times slower: 2/0 would take 2 against 1.5.
+  for (const auto& cut : cuts_run({1, 1}, {1.0, 1.5}, 40))
+    EXPECT_EQ(cut, std::vector<std::size_t>({1, 1}));
 }
 
 TEST(ThreadBalance, LeavesABalancedCutAlone) {
@@ -61,8 +64,9 @@ TEST(ThreadBalance, LeavesABalancedCutAlone) {
 }
 
 TEST(ThreadBalance, UndoesATrialThatIsNoFasterAndWaitsBeforeTryingAgain) {
-  // 1.1 times slower: 4/4 takes max(4, 4.4) = 4.4, 5/3 max(5, 3.3) = 5.
-  const auto run = cuts_run({4, 4}, {1.0, 1.1}, 40);
+  // 1.23 times slower: 4/4 takes max(4, 4.92) = 4.92, 5/3 max(5, 3.69) = 5,
+  // within the slack of a trial, and no faster.
+  const auto run = cuts_run({4, 4}, {1.0, 1.23}, 40);
   const std::vector<std::size_t> even{4, 4}, trial{5, 3};
   EXPECT_EQ(run[1], trial);
   EXPECT_EQ(run[2], even);

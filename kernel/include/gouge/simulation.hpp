@@ -180,8 +180,9 @@ class Simulation {
   // which never changes the results, only the time. By default the runs are
   // recut as the simulation steps, so that a thread on a slower or busier core
   // gets fewer blocks: every 64 steps, if the threads' times differ by more than 8%,
-  // one block moves from the slowest to the fastest on trial, kept if the
-  // slowest got faster (kernel/src/thread_balance.hpp). Shares fix the runs
+  // one block moves from the slowest to the fastest on trial (unless time per
+  // block says the fastest would then be the slower), kept if the slowest got
+  // faster (kernel/src/thread_balance.hpp). Shares fix the runs
   // instead: one non-negative weight per thread, not all zero (blocks go in
   // proportion); empty: measured again.
   void set_thread_shares(const std::vector<double>& shares);
