@@ -180,6 +180,16 @@ Handle create_group(hid_t location, const std::string& name, const fs::path& fil
       file, "cannot create group '" + name + "'");
 }
 
+Handle create_unnamed_group(hid_t location, const fs::path& file) {
+  return checked(H5Gcreate_anon(location, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, file,
+                 "cannot create a group");
+}
+
+void link_group(hid_t group, hid_t location, const std::string& name, const fs::path& file) {
+  checked(H5Olink(group, location, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), file,
+          "cannot name group '" + name + "'");
+}
+
 namespace {
 
 herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {

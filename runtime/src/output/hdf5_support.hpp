@@ -145,6 +145,10 @@ bool link_exists(hid_t location, const std::string& name);
 Handle open_group(hid_t location, const std::string& name, const std::filesystem::path& file);
 // Creates the group and any missing parents ("a/b/c").
 Handle create_group(hid_t location, const std::string& name, const std::filesystem::path& file);
+// A group with no name yet, in location's file; link_group names it.
+Handle create_unnamed_group(hid_t location, const std::filesystem::path& file);
+void link_group(hid_t group, hid_t location, const std::string& name,
+                const std::filesystem::path& file);
 // Names of the links in a group, in increasing name order.
 std::vector<std::string> link_names(hid_t group, const std::filesystem::path& file);
 

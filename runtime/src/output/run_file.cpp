@@ -535,7 +535,9 @@ RunFile RunFile::open(const fs::path& run_directory, Access access) {
     return summary;
   };
   // The newest snapshot may be one a run was killed in the middle of writing:
-  // its link reached the file, its group did not. Every snapshot a checkpoint
+  // its link reached the file, its group did not (write_snapshot now names a
+  // snapshot only once it is on disk; files written before may hold one, and
+  // HDF5 may refuse to delete such a link). Every snapshot a checkpoint
   // counts was flushed before the checkpoint was written (Run::write_checkpoint),
   // so an unreadable one is newer than the last checkpoint, and a resumed run
   // writes it again. It is dropped (its link removed when the file is open for
@@ -719,7 +721,10 @@ int RunFile::write_snapshot(const SnapshotView& snapshot) {
   summary.contacts = m;
   summary.tangential_components = components;
   const std::string name = snapshot_group_name(summary.index);
-  Handle group = detail::create_group(s.snapshots_group.get(), name, file);
+  // Written unnamed and named last, once it is on disk: a run killed while
+  // writing leaves unreachable space, not a name for an unfinished group (whose
+  // link HDF5 may not even delete: "not valid object type", CI at 85e049f).
+  Handle group = detail::create_unnamed_group(s.snapshots_group.get(), file);
   try {
     const hid_t g = group.get();
     const Layout layout = s.snapshot_layout();
@@ -767,9 +772,10 @@ int RunFile::write_snapshot(const SnapshotView& snapshot) {
                                     components == 3 ? 3 : 0, layout, file);
       summary.contact_arrays.emplace_back("tangential_force");
     }
+    detail::flush_file(s.file.get(), file);
+    detail::link_group(g, s.snapshots_group.get(), name, file);
   } catch (...) {
-    group.reset();
-    H5Ldelete(s.snapshots_group.get(), name.c_str(), H5P_DEFAULT);
+    group.reset();  // nothing named it: nothing to remove
     detail::take_error_detail();
     throw;
   }
