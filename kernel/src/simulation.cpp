@@ -105,6 +105,7 @@ void Simulation::set_threads(int threads) {
   threads_ = threads == 0 ? tbb::info::default_concurrency() : threads;
   grains_ahead_ = false;  // their largest moves are kept per slice
   thread_shares_.clear();
+  slice_blocks_.clear();  // an equal cut, measured from the start
   arena_ = std::make_unique<ThreadArena>(threads_);
   assign_slices();
 }

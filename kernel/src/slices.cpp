@@ -37,15 +37,19 @@ std::size_t block_count(std::size_t free_grains) {
   return count;
 }
 
-// Blocks per thread in proportion to its share, by largest remainder (ties to
-// the lower thread).
+// Blocks per thread in proportion to its share (finite, >= 0, not all 0), by
+// largest remainder (ties to the lower thread). The shares are scaled by the
+// largest first, so that no sum or product of them overflows.
 std::vector<std::size_t> blocks_by_share(std::size_t blocks, const std::vector<double>& shares) {
-  const double total = std::accumulate(shares.begin(), shares.end(), 0.0);
+  const double largest_share = *std::max_element(shares.begin(), shares.end());
+  double total = 0.0;
+  for (double share : shares)
+    total += share / largest_share;
   std::vector<std::size_t> counts(shares.size(), 0);
   std::vector<double> remainder(shares.size(), 0.0);
   std::size_t given = 0;
   for (std::size_t t = 0; t < shares.size(); ++t) {
-    const double exact = static_cast<double>(blocks) * shares[t] / total;
+    const double exact = static_cast<double>(blocks) * (shares[t] / largest_share / total);
     counts[t] = static_cast<std::size_t>(exact);
     remainder[t] = exact - static_cast<double>(counts[t]);
     given += counts[t];
@@ -186,10 +190,13 @@ void Simulation::assign_slices() {
     slice_blocks_ = blocks_by_share(count, thread_shares_);
   } else if (!same_count) {
     slice_blocks_ = blocks_by_share(count, std::vector<double>(threads_, 1.0));
-    arena_->balance.reset();
-    std::fill(slice_seconds_.begin(), slice_seconds_.end(), 0.0);
-    passes_since_cut_ = 0;
+    restart_balance();
   }
+  // Room for every particle, so that a recut between rebuilds allocates
+  // nothing (and so cannot fail halfway, leaving new slices with old late lists).
+  late_scratch_.assign(n, 0);
+  late_grains_.reserve(n);
+  late_members_.reserve(n);
   cut_slices();
   assign_wall_candidates();
 }
@@ -238,7 +245,9 @@ void Simulation::cut_slices() {
     }
     return false;
   };
-  std::vector<char> late(n, 0);
+  std::vector<char>& late = late_scratch_;
+  if (late.size() != n) late.resize(n);  // only if particles came or went since the build
+  std::fill(late.begin(), late.end(), char{0});
   for (std::size_t t = 0; t < threads; ++t) {
     const Slice& slice = slices_[t];
     for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
@@ -322,11 +331,18 @@ void Simulation::set_thread_shares(const std::vector<double>& shares) {
     if (std::accumulate(shares.begin(), shares.end(), 0.0) <= 0.0)
       throw std::invalid_argument("thread shares are all 0; allowed: at least one > 0");
   }
-  thread_shares_ = shares;
-  arena_->balance.reset();
-  slice_blocks_ =
+  std::vector<std::size_t> counts =
       blocks_by_share(blocks_.size(), shares.empty() ? std::vector<double>(threads_, 1.0) : shares);
+  thread_shares_ = shares;
+  slice_blocks_.swap(counts);
+  restart_balance();
   recut();
+}
+
+void Simulation::restart_balance() {
+  arena_->balance.reset();
+  std::fill(slice_seconds_.begin(), slice_seconds_.end(), 0.0);
+  passes_since_cut_ = 0;
 }
 
 std::vector<std::size_t> Simulation::thread_blocks() const {

@@ -141,6 +141,12 @@ TEST(ThreadBalance, BadSharesAreRefusedByName) {
             "thread share = -1.000000 is out of range; allowed: a finite "
             "value >= 0");
   EXPECT_EQ(refusal({0, 0}), "thread shares are all 0; allowed: at least one > 0");
+  // Shares whose sum overflows are fine: only their proportions count.
+  EXPECT_EQ(refusal({1e308, 1e308}), "accepted");
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({4, 4}));
+  EXPECT_EQ(refusal({1e308, 0}), "accepted");
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({8, 0}));
+  EXPECT_EQ(refusal({}), "accepted");
   EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({4, 4}));  // as before
 }
 

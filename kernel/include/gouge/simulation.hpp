@@ -181,8 +181,8 @@ class Simulation {
   // recut as the simulation steps, so that a thread on a slower or busier core
   // gets fewer blocks: every 64 steps, if the threads' times differ by more than 8%,
   // one block moves from the slowest to the fastest on trial (unless time per
-  // block says the fastest would then be the slower), kept if the slowest got
-  // faster (kernel/src/thread_balance.hpp). Shares fix the runs
+  // block says the fastest would then take 5% longer than the slowest does now),
+  // kept if the slowest got 2% faster (kernel/src/thread_balance.hpp). Shares fix the runs
   // instead: one non-negative weight per thread, not all zero (blocks go in
   // proportion); empty: measured again.
   void set_thread_shares(const std::vector<double>& shares);
@@ -259,7 +259,8 @@ class Simulation {
   void cut_slices();
   // After a step: the threads' times, and every balance_interval steps a new cut.
   void balance_slices();
-  void recut();  // cut_slices, keeping the grains' largest move found ahead
+  void recut();            // cut_slices, keeping the grains' largest move found ahead
+  void restart_balance();  // forgets the balancer's trials and the times measured
   // Where the blocks cut the free grains: block b owns grains [bounds[b], bounds[b + 1]).
   std::vector<std::size_t> block_grain_bounds() const;
 
@@ -340,6 +341,7 @@ class Simulation {
   std::vector<double> slice_seconds_;       // per slice: its bodies' time since the last cut
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
+  std::vector<char> late_scratch_;               // cut_slices: which particles are late
   struct DissipationTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
   };
