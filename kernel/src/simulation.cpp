@@ -485,7 +485,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                    [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
-    slice_busy_seconds_[index] = seconds_since(slice_start);
+    slice_seconds_[index] += seconds_since(slice_start);  // for the thread balance
   });
   const auto rest_start = std::chrono::steady_clock::now();
   // The rest, once every block is done: the late grains and members, on this

@@ -37,10 +37,13 @@ std::size_t block_count(std::size_t free_grains) {
   return count;
 }
 
-// Blocks per thread in proportion to its share (finite, >= 0, not all 0), by
-// largest remainder (ties to the lower thread). The shares are scaled by the
-// largest first, so that no sum or product of them overflows.
-std::vector<std::size_t> blocks_by_share(std::size_t blocks, const std::vector<double>& shares) {
+// Blocks per thread in proportion to its share (finite, >= 0, not all 0; no
+// shares: `threads` equal ones), by largest remainder (ties to the lower
+// thread). The shares are scaled by the largest first, so that no sum or
+// product of them overflows.
+std::vector<std::size_t> blocks_by_share(std::size_t blocks, std::vector<double> shares,
+                                         std::size_t threads) {
+  if (shares.empty()) shares.assign(threads, 1.0);
   const double largest_share = *std::max_element(shares.begin(), shares.end());
   double total = 0.0;
   for (double share : shares)
@@ -186,15 +189,12 @@ void Simulation::assign_slices() {
   const bool same_count =
       slice_blocks_.size() == static_cast<std::size_t>(threads_) &&
       std::accumulate(slice_blocks_.begin(), slice_blocks_.end(), std::size_t{0}) == count;
-  if (!thread_shares_.empty()) {
-    slice_blocks_ = blocks_by_share(count, thread_shares_);
-  } else if (!same_count) {
-    slice_blocks_ = blocks_by_share(count, std::vector<double>(threads_, 1.0));
-    restart_balance();
-  }
+  if (!thread_shares_.empty() || !same_count)
+    slice_blocks_ = blocks_by_share(count, thread_shares_, static_cast<std::size_t>(threads_));
+  if (thread_shares_.empty() && !same_count) restart_balance();
   // Room for every particle, so that a recut between rebuilds allocates
-  // nothing (and so cannot fail halfway, leaving new slices with old late lists).
-  late_scratch_.assign(n, 0);
+  // nothing (and so cannot fail halfway, leaving new slices with old late
+  // lists; cut_slices sizes its marks).
   late_grains_.reserve(n);
   late_members_.reserve(n);
   cut_slices();
@@ -228,7 +228,6 @@ void Simulation::cut_slices() {
   }
   slice_largest_.assign(threads, 0.0);
   slice_gather_seconds_.assign(threads, 0.0);
-  slice_busy_seconds_.assign(threads, 0.0);
   if (slice_seconds_.size() != threads) {
     // A rebuild keeps the cut and what was measured of it.
     slice_seconds_.assign(threads, 0.0);
@@ -297,17 +296,11 @@ void Simulation::cut_slices() {
 void Simulation::balance_slices() {
   const std::size_t threads = slices_.size();
   if (threads < 2 || !thread_shares_.empty()) return;
-  for (std::size_t t = 0; t < threads; ++t)
-    slice_seconds_[t] += slice_busy_seconds_[t];
   if (++passes_since_cut_ < balance_interval) return;
-  std::vector<std::size_t>& next = arena_->next_cut;
-  next = slice_blocks_;
-  arena_->balance.next_cut(next, slice_seconds_);
+  const bool moved = arena_->balance.next_cut(slice_blocks_, slice_seconds_);
   std::fill(slice_seconds_.begin(), slice_seconds_.end(), 0.0);
   passes_since_cut_ = 0;
-  if (next == slice_blocks_) return;
-  slice_blocks_.swap(next);
-  recut();
+  if (moved) recut();
 }
 
 void Simulation::recut() {
@@ -332,7 +325,7 @@ void Simulation::set_thread_shares(const std::vector<double>& shares) {
       throw std::invalid_argument("thread shares are all 0; allowed: at least one > 0");
   }
   std::vector<std::size_t> counts =
-      blocks_by_share(blocks_.size(), shares.empty() ? std::vector<double>(threads_, 1.0) : shares);
+      blocks_by_share(blocks_.size(), shares, static_cast<std::size_t>(threads_));
   thread_shares_ = shares;
   slice_blocks_.swap(counts);
   restart_balance();

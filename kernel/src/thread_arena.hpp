@@ -34,7 +34,6 @@ struct Simulation::ThreadArena {
   tbb::task_arena arena;
   // Which thread computes how many blocks, by measurement (Simulation::balance_slices).
   detail::ThreadBalance balance;
-  std::vector<std::size_t> next_cut;  // its scratch
 };
 
 template <class Body>

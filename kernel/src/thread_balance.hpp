@@ -30,8 +30,9 @@ class ThreadBalance {
   static constexpr double slack = 0.05;
 
   // After an interval run with cut `blocks` (blocks per thread, in thread
-  // order), in which thread t spent seconds[t] in its slices: the cut to run next, in place.
-  void next_cut(std::vector<std::size_t>& blocks, const std::vector<double>& seconds);
+  // order), in which thread t spent seconds[t] in its slices: the cut to run next, in place;
+  // whether it differs.
+  bool next_cut(std::vector<std::size_t>& blocks, const std::vector<double>& seconds);
   // Forget trials and rejections (the blocks or threads changed).
   void reset();
 

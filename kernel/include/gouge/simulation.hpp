@@ -334,11 +334,10 @@ class Simulation {
   std::vector<double> slice_gather_seconds_;  // per slice, this pass: gathering inside it
   std::vector<Slice> blocks_;
   std::vector<Slice> slices_;
-  std::vector<double> slice_largest_;       // per slice: largest squared move since the build, m²
-  std::vector<std::size_t> slice_blocks_;   // per thread: how many blocks its slice has
-  std::vector<double> thread_shares_;       // set_thread_shares; empty: measured
-  std::vector<double> slice_busy_seconds_;  // per slice, this pass: its whole body
-  std::vector<double> slice_seconds_;       // per slice: its bodies' time since the last cut
+  std::vector<double> slice_largest_;      // per slice: largest squared move since the build, m²
+  std::vector<std::size_t> slice_blocks_;  // per thread: how many blocks its slice has
+  std::vector<double> thread_shares_;      // set_thread_shares; empty: measured
+  std::vector<double> slice_seconds_;      // per slice: its bodies' time since the last cut
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   std::vector<char> late_scratch_;               // cut_slices: which particles are late
