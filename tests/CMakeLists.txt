@@ -20,6 +20,7 @@ add_executable(gouge-unit-tests
   unit/test_history_ids.cpp
   unit/test_step_ahead.cpp
   unit/test_thread_balance.cpp
+  unit/test_neighbour_list.cpp
 )
 # The shear8k reference run takes ~15 s; it is an integration test, left out of
 # the sanitizer run (which takes the label "unit").

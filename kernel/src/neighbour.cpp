@@ -162,34 +162,23 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   for (std::size_t p = 0; p < n; ++p)
     cell_members[scratch.fill[static_cast<std::size_t>(cell[p])]++] = static_cast<std::uint32_t>(p);
 
-  std::uint32_t fullest = 0;  // most particles in one cell
-  for (std::size_t c = 0; c < static_cast<std::size_t>(cells); ++c)
-    fullest = std::max(fullest, cell_begin[c + 1] - cell_begin[c]);
-
   const double length = box.length_x;
   const double half_length = 0.5 * length;
-  // Appends to `mine` every partner j > i of particle i within reach, in
-  // stencil and cell order. Branch-free: every candidate is written and kept
-  // (count advanced) only if it qualifies, since whether a candidate is within
-  // reach follows no pattern the branch predictor could learn.
-  const auto add_partners = [&](std::size_t i, SearchScratch::ChunkPairs& mine) {
-    const std::size_t room = mine.count + 27 * std::size_t{fullest};
-    if (room > mine.second.size()) {
-      mine.first.resize(2 * room);
-      mine.second.resize(2 * room);
-      mine.shift_x.resize(2 * room);
-    }
-    std::int32_t* const first = mine.first.data();
-    std::int32_t* const second = mine.second.data();
-    double* const shift_x = mine.shift_x.data();
-    std::size_t count = mine.count;
-    const auto [cx, cy, cz] = grid.coordinates(cell[i]);
-    const double xi = particles.position_x[i], yi = particles.position_y[i],
-                 zi = particles.position_z[i];
-    const double ri = particles.radius[i];
-    const std::uint32_t* const members = cell_members.data();
-    const bool member_i = particles.group[i] >= 0;
-    const bool periodic = box.periodic_x;
+  const bool periodic = box.periodic_x;
+  const std::uint32_t* const members = cell_members.data();
+  // The candidates of the particles of i's cell from `floor` = i on: in stencil
+  // order (z, then y, then x offsets, as the list has always been ordered), each
+  // cell's members above `floor`, in index order. Its particles j > i are i's
+  // partners to test, so one flat list serves all of the cell's particles that
+  // follow i in the chunk. Walking the 27 cells for every particle instead,
+  // in loops of two or three members whose ends the branch predictor could
+  // not learn, the search took 1.24-1.39 times as long on shear8k (one
+  // thread; medians of two runs of 5 and 6 alternating probes, each the mean
+  // of 40 rebuilds; the same pairs in the same order).
+  const auto list_candidates = [&](std::size_t floor, SearchScratch::ChunkPairs& mine) {
+    std::vector<std::uint32_t>& candidates = mine.candidates;
+    candidates.clear();
+    const auto [cx, cy, cz] = grid.coordinates(cell[floor]);
     for (int oz = -1; oz <= 1; ++oz) {
       const int z = cz + oz;
       if (z < 0 || z >= grid.count_z) continue;
@@ -204,36 +193,59 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
           }
           const std::size_t c = static_cast<std::size_t>(grid.index(x, y, z));
           // A cell's members are in index order (the counting sort above), so
-          // i's partners j > i are a tail of them, found without testing the
-          // rest: for a grain i, none in most cells of lower index than its
-          // own (the grains are in cell order, the plate spheres after them
-          // all), all in most of higher index. The same pairs in the same
-          // order as testing j > i for every member, in about half the time.
+          // those above `floor` are a tail: none in most cells of lower index
+          // than i's own (the grains are in cell order, the plate spheres after
+          // them all), all in most of higher index.
           const std::uint32_t* m = members + cell_begin[c];
           const std::uint32_t* const members_end = members + cell_begin[c + 1];
-          if (m == members_end || members_end[-1] <= i) continue;
-          while (*m <= i)
+          if (m == members_end || members_end[-1] <= floor) continue;
+          while (*m <= floor)
             ++m;
-          for (; m < members_end; ++m) {
-            const std::size_t j = *m;
-            const double raw_dx = particles.position_x[j] - xi;
-            const double shift = !periodic               ? 0.0
-                                 : raw_dx > half_length  ? -length
-                                 : raw_dx < -half_length ? length
-                                                         : 0.0;
-            const double dx = raw_dx + shift;
-            const double dy = particles.position_y[j] - yi, dz = particles.position_z[j] - zi;
-            const double reach = ri + particles.radius[j] + skin;
-            // Rigid members never meet each other.
-            const bool keep = !(member_i & (particles.group[j] >= 0)) &
-                              (dx * dx + dy * dy + dz * dz < reach * reach);
-            first[count] = static_cast<std::int32_t>(i);
-            second[count] = static_cast<std::int32_t>(j);
-            shift_x[count] = shift;
-            count += keep ? 1 : 0;
-          }
+          candidates.insert(candidates.end(), m, members_end);
         }
       }
+    }
+    mine.candidate_cell = cell[floor];
+  };
+  // Appends to `mine` every partner j > i of particle i within reach, in
+  // stencil and cell order. Branch-free: every candidate is written and kept
+  // (count advanced) only if it qualifies, since whether a candidate is within
+  // reach follows no pattern the branch predictor could learn.
+  const auto add_partners = [&](std::size_t i, SearchScratch::ChunkPairs& mine) {
+    if (cell[i] != mine.candidate_cell) list_candidates(i, mine);
+    const std::vector<std::uint32_t>& candidates = mine.candidates;
+    const std::size_t room = mine.count + candidates.size();
+    if (room > mine.second.size()) {
+      mine.first.resize(2 * room);
+      mine.second.resize(2 * room);
+      mine.shift_x.resize(2 * room);
+    }
+    std::int32_t* const first = mine.first.data();
+    std::int32_t* const second = mine.second.data();
+    double* const shift_x = mine.shift_x.data();
+    std::size_t count = mine.count;
+    const double xi = particles.position_x[i], yi = particles.position_y[i],
+                 zi = particles.position_z[i];
+    const double ri = particles.radius[i];
+    const bool member_i = particles.group[i] >= 0;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const std::size_t j = candidates[k];
+      const double raw_dx = particles.position_x[j] - xi;
+      const double shift = !periodic               ? 0.0
+                           : raw_dx > half_length  ? -length
+                           : raw_dx < -half_length ? length
+                                                   : 0.0;
+      const double dx = raw_dx + shift;
+      const double dy = particles.position_y[j] - yi, dz = particles.position_z[j] - zi;
+      const double reach = ri + particles.radius[j] + skin;
+      // Partners above i only (the list's members above its first particle),
+      // and rigid members never meet each other.
+      const bool keep = (j > i) & !(member_i & (particles.group[j] >= 0)) &
+                        (dx * dx + dy * dy + dz * dz < reach * reach);
+      first[count] = static_cast<std::int32_t>(i);
+      second[count] = static_cast<std::int32_t>(j);
+      shift_x[count] = shift;
+      count += keep ? 1 : 0;
     }
     mine.count = count;
   };
@@ -249,6 +261,7 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
     SearchScratch::ChunkPairs& mine = found[chunk];
     mine.count = 0;
+    mine.candidate_cell = -1;  // the list of an earlier search is not this one's
     const std::size_t end = std::min(n, (chunk + 1) * chunk_particles);
     for (std::size_t i = chunk * chunk_particles; i < end; ++i)
       add_partners(i, mine);

@@ -57,6 +57,9 @@ struct SearchScratch {
     std::vector<std::int32_t> first, second;
     std::vector<double> shift_x;
     std::size_t count = 0;
+    // The candidates of the cell it searches from now (build_half_list).
+    std::vector<std::uint32_t> candidates;
+    int candidate_cell = -1;
   };
   std::vector<ChunkPairs> found;
   std::vector<std::size_t> chunk_begin;
