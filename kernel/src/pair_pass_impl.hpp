@@ -397,6 +397,17 @@ template <class Real>
   return load_coefficients<Real>(pairs, k);
 }
 
+// Whether the last pass left every pair of batch k without a force (so none
+// of them touched then), read from the energy budget's PairList::last_force.
+template <class Real>
+[[gnu::always_inline]] inline bool no_last_force(const PairList& pairs, std::size_t k) {
+  using L = Lanes<Real>;
+  const Real zero(0.0);
+  return L::none((L::load(&pairs.last_force_x[k]) != zero) |
+                 (L::load(&pairs.last_force_y[k]) != zero) |
+                 (L::load(&pairs.last_force_z[k]) != zero));
+}
+
 // How far ahead of a batch's first particle i the pass prefetches records, in
 // records. A pair's j lies ahead of i (j > i; on shear8k and its tilings j − i
 // has a median of 14 and a 90th percentile of 129), so the pass reads most
@@ -459,8 +470,15 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
     const auto touching = distance_squared < radius_sum * radius_sum;
 
     // Pairs only within the skin need nothing more, unless the energy budget
-    // must see the force of a contact that has just ended.
-    if (!track_energy && L::none(touching)) {
+    // must see the force of a contact that has just ended: with it tracked, a
+    // batch is skipped only if no pair of it touched in the last pass either.
+    // The law would then add nothing anywhere: zero forces, zero dissipation,
+    // and −½ (F_last + F)·u dt = 0 to the work (sums that start at +0 and so
+    // are never −0, on which adding a zero would show), so skipping keeps
+    // every bit. gouge-bench shear8k_step/simd_energy, one thread, with the
+    // walls skipped alike: 37.97 -> 32.89 ns per grain-step (medians of 5 in
+    // one run); every gouge run tracks the budget.
+    if (L::none(touching) && (!track_energy || no_last_force<Real>(pairs, k))) {
       if (args.store_results) {
         for (std::size_t lane = 0; lane < L::width; ++lane)
           pairs.results[k + lane] = PairResult{};
@@ -469,6 +487,11 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
         L::store(&pairs.spring_x[k], zero);
         L::store(&pairs.spring_y[k], zero);
         L::store(&pairs.spring_z[k], zero);
+      }
+      if (track_energy) {  // ±0 stored as +0, as the law would
+        L::store(&pairs.last_force_x[k], zero);
+        L::store(&pairs.last_force_y[k], zero);
+        L::store(&pairs.last_force_z[k], zero);
       }
       continue;
     }

@@ -31,6 +31,17 @@ template <class Real>
   }
 }
 
+// Whether the last pass left no wall force on any grain of the batch (energy
+// budget only; padding lanes repeat a real grain).
+template <class Real>
+[[gnu::always_inline]] inline bool no_last_wall_force(const WallPassWall& wall,
+                                                      const std::int32_t* particle) {
+  const Real zero(0.0);
+  return Lanes<Real>::none((gather_lanes<Real>(wall.last_force_x, particle) != zero) |
+                           (gather_lanes<Real>(wall.last_force_y, particle) != zero) |
+                           (gather_lanes<Real>(wall.last_force_z, particle) != zero));
+}
+
 // Lanes to a value per lane, through the stack.
 template <class Real>
 struct Unpacked {
@@ -81,14 +92,17 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
                                          wall_normal_z * grain.z - offset);
     const auto touching = overlap > zero;
     // Nobody in contact: nothing to add, and a frictional wall's springs are
-    // forgotten. With energy tracked the law still runs, for the force of a
-    // contact that has just ended.
-    if (!args.track_energy && L::none(touching)) {
-      if (wall.frictional && args.store_history) {
-        for (std::size_t lane = 0; lane < valid; ++lane) {
-          const auto q = static_cast<std::size_t>(particle[lane]);
+    // forgotten. With energy tracked the law still runs for the force of a
+    // contact that has just ended, so the batch is skipped only if none of its
+    // grains touched the wall in the last pass either (as for pairs,
+    // pair_pass_impl.hpp: the law would add zero everywhere).
+    if (L::none(touching) && (!args.track_energy || no_last_wall_force<Real>(wall, particle))) {
+      for (std::size_t lane = 0; lane < valid; ++lane) {
+        const auto q = static_cast<std::size_t>(particle[lane]);
+        if (wall.frictional && args.store_history)
           wall.spring_x[q] = wall.spring_y[q] = wall.spring_z[q] = 0.0;
-        }
+        if (args.track_energy)  // ±0 stored as +0, as the law would
+          wall.last_force_x[q] = wall.last_force_y[q] = wall.last_force_z[q] = 0.0;
       }
       continue;
     }

@@ -7,6 +7,8 @@
 //  - a sheared packing with plates and frictional walls: kinetic + elastic +
 //    dissipated − boundary work stays at its initial value within 1% of the
 //    energy that flowed through the system;
+//  - head-on impacts, two spheres and sphere on wall: the budget closes to
+//    rounding, the step on which a contact ends included;
 //  - tracking the budget does not change the trajectory.
 
 #include <gtest/gtest.h>
@@ -24,11 +26,12 @@ double dissipated(const EnergyBudget& b) {
 }
 
 // Two 60 µm spheres meet at `speed` along x with an offset in y (impact
-// parameter as a fraction of 2r), e = 0.87, friction μ.
-std::unique_ptr<Simulation> two_spheres(double speed, double offset, double friction) {
+// parameter as a fraction of 2r), restitution e, friction μ.
+std::unique_ptr<Simulation> two_spheres(double speed, double offset, double friction,
+                                        double restitution = 0.87) {
   MaterialTable materials;
   const int grain = materials.add({"grain", youngs, poisson, density});
-  materials.set_interaction(grain, grain, {friction, 0.87});
+  materials.set_interaction(grain, grain, {friction, restitution});
   SimulationSettings settings;
   settings.time_step = 1e-10;
   settings.skin = 5e-6;
@@ -53,6 +56,42 @@ void collide(Simulation& sim) {
     touched = touched || touching;
   }
   FAIL() << "the spheres never separated";
+}
+
+// A 60 µm sphere just above a floor (friction 0.3, restitution e), moving
+// at `velocity`; run by bounce() until it has touched and left the floor.
+struct FloorImpact {
+  std::unique_ptr<Simulation> sim;
+  std::int64_t id = 0;
+  double radius = 60e-6;  // m
+};
+FloorImpact sphere_over_floor(const Eigen::Vector3d& velocity, double restitution) {
+  MaterialTable materials;
+  const int grain = materials.add({"grain", youngs, poisson, density});
+  const int wall = materials.add({"wall", youngs, poisson, density});
+  materials.set_interaction(grain, wall, {0.3, restitution});
+  SimulationSettings settings;
+  settings.time_step = 1e-10;
+  settings.skin = 5e-6;
+  settings.threads = 1;
+  settings.track_energy = true;
+  FloorImpact impact;
+  impact.sim = std::make_unique<Simulation>(settings, std::move(materials));
+  impact.sim->add_wall({"floor", {0.0, 0.0, 1.0}, 0.0, {0.0, 0.0, 0.0}, wall});
+  const double r = impact.radius;
+  impact.id =
+      impact.sim->add_particle({{0.0, 0.0, r + 0.5e-6}, velocity, {0.0, 0.0, 0.0}, r, grain});
+  return impact;
+}
+void bounce(FloorImpact& impact) {
+  bool touched = false;
+  for (int s = 0; s < 100000; ++s) {
+    impact.sim->step();
+    const bool touching = body(*impact.sim, impact.id).x.z() < impact.radius;
+    if (touched && !touching) return;
+    touched = touched || touching;
+  }
+  FAIL() << "the sphere never left the floor";
 }
 
 TEST(EnergyBudget, HeadOnImpactDissipatesByNormalDampingOnly) {
@@ -87,30 +126,10 @@ TEST(EnergyBudget, ObliqueImpactsBalance) {
 }
 
 TEST(EnergyBudget, WallImpactBalances) {
-  MaterialTable materials;
-  const int grain = materials.add({"grain", youngs, poisson, density});
-  const int wall = materials.add({"wall", youngs, poisson, density});
-  materials.set_interaction(grain, wall, {0.3, 0.87});
-  SimulationSettings settings;
-  settings.time_step = 1e-10;
-  settings.skin = 5e-6;
-  settings.threads = 1;
-  settings.track_energy = true;
-  Simulation sim(settings, std::move(materials));
-  sim.add_wall({"floor", {0.0, 0.0, 1.0}, 0.0, {0.0, 0.0, 0.0}, wall});
-  const double r = 60e-6;
-  const auto id =
-      sim.add_particle({{0.0, 0.0, r + 0.5e-6}, {2.0, 0.0, -0.5}, {0.0, 0.0, 0.0}, r, grain});
-  const double before = sim.kinetic_energy();
-  bool touched = false;
-  for (int s = 0; s < 100000; ++s) {
-    sim.step();
-    const bool touching = body(sim, id).x.z() < r;
-    if (touched && !touching) break;
-    touched = touched || touching;
-  }
-  ASSERT_TRUE(touched);
-  const EnergyBudget b = sim.energy_budget();
+  FloorImpact impact = sphere_over_floor({2.0, 0.0, -0.5}, 0.87);
+  const double before = impact.sim->kinetic_energy();
+  bounce(impact);
+  const EnergyBudget b = impact.sim->energy_budget();
   std::printf("wall: lost %.6e J, normal %.3e, tangential %.3e, friction %.3e\n",
               before - b.kinetic, b.normal_damping, b.tangential_damping, b.friction);
   EXPECT_GT(b.friction, 0.0);  // steep tangential speed: gross sliding
@@ -134,6 +153,34 @@ TEST(EnergyBudget, ShearedPackingBalancesWithinOnePercent) {
   EXPECT_GT(end.boundary_work, 0.0);
   EXPECT_GT(end.friction, 0.0);
   EXPECT_LT(std::abs(total - initial), 0.01 * flow);
+}
+
+// Head on, the budget's trapezoid −½ (F_last + F)·u dt follows velocity
+// Verlet's own energy change step by step, so the kinetic energy lost and the
+// energy dissipated agree to rounding (measured: 1e-14 of the loss for
+// e = 0.87, 0.3 and 0.1, dt 1e-10 and 1e-9 s). The step on which the contact
+// ends still owes its half of the last force; a pass that skipped it (every
+// pair of the batch apart) left 3e-5 of the loss unaccounted at e = 0.87,
+// less than the balances above can see.
+TEST(EnergyBudget, HeadOnImpactsCloseToRounding) {
+  for (double restitution : {0.87, 0.3}) {
+    auto sim = two_spheres(1.0, 0.0, 0.5, restitution);
+    const double before = sim->kinetic_energy();
+    collide(*sim);
+    const EnergyBudget b = sim->energy_budget();
+    const double lost = before - b.kinetic - b.elastic;
+    std::printf("e %.2f: (dissipated - lost)/lost = %.3e\n", restitution,
+                (dissipated(b) - lost) / lost);
+    EXPECT_NEAR(dissipated(b) / lost, 1.0, 1e-10);
+  }
+  // A sphere dropped square onto a wall: the same for the wall's trapezoid.
+  FloorImpact impact = sphere_over_floor({0.0, 0.0, -0.5}, 0.5);
+  const double before = impact.sim->kinetic_energy();
+  bounce(impact);
+  const EnergyBudget b = impact.sim->energy_budget();
+  const double lost = before - b.kinetic - b.elastic;
+  std::printf("wall, e 0.5: (dissipated - lost)/lost = %.3e\n", (dissipated(b) - lost) / lost);
+  EXPECT_NEAR(dissipated(b) / lost, 1.0, 1e-10);
 }
 
 TEST(EnergyBudget, TrackingDoesNotChangeTheTrajectory) {
