@@ -115,16 +115,16 @@ EnergyBudget Simulation::energy_budget() const {
   // now (beyond what they held at the start) they dissipated. Damping is
   // counted directly; friction is the rest, so the budget closes by
   // construction and its only error is velocity Verlet's own.
-  double work = retired_dissipation_.work;
-  budget.normal_damping = retired_dissipation_.normal;
-  budget.tangential_damping = retired_dissipation_.tangential;
+  double work = energy_totals_.work;
+  budget.normal_damping = energy_totals_.normal;
+  budget.tangential_damping = energy_totals_.tangential;
   for (std::size_t k = 0; k < pairs_.count; ++k) {
     budget.normal_damping += pairs_.dissipated_normal[k];
     budget.tangential_damping += pairs_.dissipated_tangential[k];
     work += pairs_.contact_work[k];
   }
   const ParticleStore& p = particles_;
-  budget.boundary_work = retired_wall_work_;
+  budget.boundary_work = energy_totals_.wall_work;
   for (std::size_t q = 0; q < p.size(); ++q) {
     budget.normal_damping += p.field(wall_energy_fields_[0])[q];
     budget.tangential_damping += p.field(wall_energy_fields_[1])[q];

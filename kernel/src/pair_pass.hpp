@@ -40,13 +40,31 @@ struct PairPassArguments {
   bool store_results;            // write PairList::results (Simulation::PairResults::keep)
 };
 
-// Processes pairs [begin, end); both are multiples of pair_padding.
-using PairPassFunction = void (*)(const PairPassArguments&, std::size_t begin, std::size_t end);
+// What a pass that advances the step with the energy budget tracked adds to
+// it, J: dissipated by normal and by tangential damping, the work the
+// contacts took from the relative motion (−½ (F_last + F)·u dt), and the work
+// moving walls did on the grains. Each is the sum of eight partial sums, one
+// per entry index modulo 8 (LaneSums, pair_pass_impl.hpp), joined in that
+// order, so every instruction set, and any thread count, gives the same bits.
+struct EnergyFlow {
+  double normal = 0.0, tangential = 0.0, work = 0.0, wall_work = 0.0;
+  EnergyFlow& operator+=(const EnergyFlow& other) {
+    normal += other.normal;
+    tangential += other.tangential;
+    work += other.work;
+    wall_work += other.wall_work;
+    return *this;
+  }
+};
 
-void pair_pass_scalar(const PairPassArguments&, std::size_t begin, std::size_t end);
-void pair_pass_sse4_2(const PairPassArguments&, std::size_t begin, std::size_t end);
-void pair_pass_avx2(const PairPassArguments&, std::size_t begin, std::size_t end);
-void pair_pass_avx512(const PairPassArguments&, std::size_t begin, std::size_t end);
+// Processes pairs [begin, end); both are multiples of pair_padding.
+using PairPassFunction = EnergyFlow (*)(const PairPassArguments&, std::size_t begin,
+                                        std::size_t end);
+
+EnergyFlow pair_pass_scalar(const PairPassArguments&, std::size_t begin, std::size_t end);
+EnergyFlow pair_pass_sse4_2(const PairPassArguments&, std::size_t begin, std::size_t end);
+EnergyFlow pair_pass_avx2(const PairPassArguments&, std::size_t begin, std::size_t end);
+EnergyFlow pair_pass_avx512(const PairPassArguments&, std::size_t begin, std::size_t end);
 
 PairPassFunction pair_pass_function(ForceKernel kernel);
 

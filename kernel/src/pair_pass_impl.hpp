@@ -397,6 +397,43 @@ template <class Real>
   return load_coefficients<Real>(pairs, k);
 }
 
+// Eight partial sums of an energy flow, one per entry index modulo 8 (the
+// block's entries k, from a multiple of 8), whatever the lane width: one
+// register of eight lanes, two of four, four of two or eight doubles. total()
+// joins them in lane order. Every instruction set thus adds the same numbers
+// in the same order (EnergyFlow, pair_pass.hpp), and the pass keeps them in
+// registers instead of adding into an array entry per pair (and, for walls,
+// per grain): gouge-bench shear8k_step/simd_energy, 31.08 -> 30.02 ns per
+// grain-step at one thread, 20.94 -> 19.99 at two (medians of 5 in one run).
+template <class Real>
+struct LaneSums {
+  static constexpr std::size_t width = Lanes<Real>::width, slots = pair_padding / width;
+  static_assert(pair_padding % Lanes<Real>::width == 0);
+  Real sums[slots];
+  LaneSums() {
+    for (Real& sum : sums)
+      sum = Real(0.0);
+  }
+  // Entry k's batch (k − begin a multiple of the width) adds `value`, or takes it away.
+  [[gnu::always_inline]] void add(std::size_t k, std::size_t begin, const Real& value) {
+    Real& sum = sums[(k - begin) / width % slots];
+    sum = sum + value;
+  }
+  [[gnu::always_inline]] void subtract(std::size_t k, std::size_t begin, const Real& value) {
+    Real& sum = sums[(k - begin) / width % slots];
+    sum = sum - value;
+  }
+  double total() const {
+    alignas(simd_alignment) double lanes[pair_padding];
+    for (std::size_t slot = 0; slot < slots; ++slot)
+      Lanes<Real>::store(lanes + slot * width, sums[slot]);
+    double sum = 0.0;
+    for (double lane : lanes)
+      sum += lane;
+    return sum;
+  }
+};
+
 // Whether the last pass left every pair of batch k without a force (so none
 // of them touched then), read from the energy budget's PairList::last_force.
 template <class Real>
@@ -437,7 +474,7 @@ template <std::size_t width>
 }
 
 template <class Real>
-void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+EnergyFlow pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
   using L = Lanes<Real>;
   using lane::max;
   using lane::select;
@@ -451,6 +488,7 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
   const bool track_energy = args.track_energy;
   const bool accumulate_energy = args.store_history && args.track_energy;
   const Real zero(0.0);
+  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work;
 
   for (std::size_t k = begin; k < end; k += L::width) {
     prefetch_records_ahead<L::width>(args, pairs.first[k]);
@@ -534,18 +572,15 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
       L::store(&pairs.spring_z[k], spring.z);
     }
     if (accumulate_energy) {
-      L::store(&pairs.dissipated_normal[k],
-               L::load(&pairs.dissipated_normal[k]) + out.normal_damping_power * time_step);
-      L::store(&pairs.dissipated_tangential[k],
-               L::load(&pairs.dissipated_tangential[k]) + out.tangential_damping_power * time_step);
+      normal_dissipation.add(k, begin, out.normal_damping_power * time_step);
+      tangential_dissipation.add(k, begin, out.tangential_damping_power * time_step);
       // −½ (F_last + F) · u dt: the energy the contact takes from the motion this step.
       const Real last_x = L::load(&pairs.last_force_x[k]), last_y = L::load(&pairs.last_force_y[k]),
                  last_z = L::load(&pairs.last_force_z[k]);
       const Real power = (last_x + out.force_x) * in.velocity_x +
                          (last_y + out.force_y) * in.velocity_y +
                          (last_z + out.force_z) * in.velocity_z;
-      L::store(&pairs.contact_work[k],
-               L::load(&pairs.contact_work[k]) - Real(0.5) * power * time_step);
+      contact_work.subtract(k, begin, Real(0.5) * power * time_step);
     }
     if (track_energy) {
       L::store(&pairs.last_force_x[k], out.force_x);
@@ -566,6 +601,13 @@ void pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end
                                           lever_j * out.torque_z};
     L::add_to_sums(sums, &pairs.first_sum[k], &pairs.second_sum[k], contribution);
   }
+  EnergyFlow flow;
+  if (accumulate_energy) {
+    flow.normal = normal_dissipation.total();
+    flow.tangential = tangential_dissipation.total();
+    flow.work = contact_work.total();
+  }
+  return flow;
 }
 
 }  // namespace gouge::detail

@@ -4,13 +4,13 @@
 
 namespace gouge::detail {
 
-void pair_pass_scalar(const PairPassArguments& args, std::size_t begin, std::size_t end) {
-  pair_pass<double>(args, begin, end);
+EnergyFlow pair_pass_scalar(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+  return pair_pass<double>(args, begin, end);
 }
 
-void wall_pass_scalar(const WallPassArguments& args, const WallPassWall& wall, std::size_t begin,
-                      std::size_t end, std::size_t real_end) {
-  wall_pass<double>(args, wall, begin, end, real_end);
+EnergyFlow wall_pass_scalar(const WallPassArguments& args, const WallPassWall& wall,
+                            std::size_t begin, std::size_t end, std::size_t real_end) {
+  return wall_pass<double>(args, wall, begin, end, real_end);
 }
 
 }  // namespace gouge::detail

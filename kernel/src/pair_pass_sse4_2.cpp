@@ -5,13 +5,13 @@
 
 namespace gouge::detail {
 
-void pair_pass_sse4_2(const PairPassArguments& args, std::size_t begin, std::size_t end) {
-  pair_pass<xsimd::batch<double, xsimd::sse4_2>>(args, begin, end);
+EnergyFlow pair_pass_sse4_2(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+  return pair_pass<xsimd::batch<double, xsimd::sse4_2>>(args, begin, end);
 }
 
-void wall_pass_sse4_2(const WallPassArguments& args, const WallPassWall& wall, std::size_t begin,
-                      std::size_t end, std::size_t real_end) {
-  wall_pass<xsimd::batch<double, xsimd::sse4_2>>(args, wall, begin, end, real_end);
+EnergyFlow wall_pass_sse4_2(const WallPassArguments& args, const WallPassWall& wall,
+                            std::size_t begin, std::size_t end, std::size_t real_end) {
+  return wall_pass<xsimd::batch<double, xsimd::sse4_2>>(args, wall, begin, end, real_end);
 }
 
 }  // namespace gouge::detail

@@ -183,9 +183,9 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
     const std::int64_t j = renumbered[static_cast<std::size_t>(pairs_.second[k])];
     if (i < 0 || j < 0) {
       // The pair goes with its particle; what it dissipated stays in the budget.
-      retired_dissipation_.normal += pairs_.dissipated_normal[k];
-      retired_dissipation_.tangential += pairs_.dissipated_tangential[k];
-      retired_dissipation_.work += pairs_.contact_work[k];
+      energy_totals_.normal += pairs_.dissipated_normal[k];
+      energy_totals_.tangential += pairs_.dissipated_tangential[k];
+      energy_totals_.work += pairs_.contact_work[k];
       pairs_.dissipated_normal[k] = pairs_.dissipated_tangential[k] = pairs_.contact_work[k] = 0.0;
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
       pairs_.first[k] = pairs_.second[k] = 0;
@@ -197,10 +197,10 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
   }
   for (std::size_t q = 0; q < remove.size(); ++q) {
     if (!remove[q]) continue;
-    retired_dissipation_.normal += particles_.field(wall_energy_fields_[0])[q];
-    retired_dissipation_.tangential += particles_.field(wall_energy_fields_[1])[q];
-    retired_dissipation_.work += particles_.field(wall_energy_fields_[2])[q];
-    retired_wall_work_ += particles_.field(wall_energy_fields_[3])[q];
+    energy_totals_.normal += particles_.field(wall_energy_fields_[0])[q];
+    energy_totals_.tangential += particles_.field(wall_energy_fields_[1])[q];
+    energy_totals_.work += particles_.field(wall_energy_fields_[2])[q];
+    energy_totals_.wall_work += particles_.field(wall_energy_fields_[3])[q];
   }
   particles_.remove_if(remove);
   invalidate();
@@ -295,9 +295,9 @@ void Simulation::rebuild() {
     detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_,
                                   rebuild_scratch_->pair_order);
     const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
-    retired_dissipation_.normal += retired.normal;
-    retired_dissipation_.tangential += retired.tangential;
-    retired_dissipation_.work += retired.work;
+    energy_totals_.normal += retired.normal;
+    energy_totals_.tangential += retired.tangential;
+    energy_totals_.work += retired.work;
     refresh_coefficients();
   });
   // The wall candidates (assign_slices) are found from the built positions and walls.
@@ -409,9 +409,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   ParticleStore& p = particles_;
-  const detail::WallPassArguments wall_args{
-      &args, p.field(wall_energy_fields_[0]).data(), p.field(wall_energy_fields_[1]).data(),
-      p.field(wall_energy_fields_[2]).data(), p.field(wall_energy_fields_[3]).data()};
+  const detail::WallPassArguments wall_args{&args};
   std::array<detail::WallPassWall, max_walls> walls{};
   const std::size_t wall_count = walls_.size();
   for (std::size_t w = 0; w < wall_count; ++w) {
@@ -463,12 +461,13 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
       zero(block.free_begin, block.free_end);
       zero(block.member_begin, block.member_end);
       zero(block.cross_begin, block.cross_end);
-      pass(args, block.pair_begin, block.pair_end);
+      detail::EnergyFlow flow = pass(args, block.pair_begin, block.pair_end);
       for (std::size_t w = 0; w < wall_count; ++w) {
         const WallCandidates& candidates = wall_candidates_[w];
-        wall_pass(wall_args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
-                  candidates.block_real_end[b]);
+        flow += wall_pass(wall_args, walls[w], candidates.block_begin[b],
+                          candidates.block_begin[b + 1], candidates.block_real_end[b]);
       }
+      block_energy_[b] = {flow.normal, flow.tangential, flow.work, flow.wall_work};
       // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
       gather_all_but(
@@ -497,6 +496,16 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   for_each_run(late_grains_,
                [&](std::size_t from, std::size_t to) { gather_grains(from, to, late_largest_); });
   for_each_run(late_members_, [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
+  // The energy budget's running totals take the step's flows block by block,
+  // in block order, whoever computed them (EnergyFlow, pair_pass.hpp).
+  if (advance && settings_.track_energy) {
+    for (const std::array<double, 4>& flow : block_energy_) {
+      energy_totals_.normal += flow[0];
+      energy_totals_.tangential += flow[1];
+      energy_totals_.work += flow[2];
+      energy_totals_.wall_work += flow[3];
+    }
+  }
   kinematics_current_ = false;  // the gather changed velocities
   grains_ahead_ = advance;      // and, after a step, did the grains' next first half
   pair_results_current_ = results == PairResults::keep;

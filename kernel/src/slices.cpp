@@ -119,6 +119,7 @@ void Simulation::assign_slices() {
                     (first_before[particle] + pair_padding - 1) / pair_padding * pair_padding);
   };
   blocks_.assign(count, Slice{});
+  block_energy_.assign(count, {});
   std::size_t member = free_count, pair = 0;
   for (std::size_t b = 0; b < count; ++b) {
     Slice& block = blocks_[b];

@@ -28,15 +28,15 @@ KernelState Simulation::save_state() const {
   state.dissipated_normal = real(pairs_.dissipated_normal);
   state.dissipated_tangential = real(pairs_.dissipated_tangential);
   state.contact_work = real(pairs_.contact_work);
-  state.retired_normal = retired_dissipation_.normal;
-  state.retired_tangential = retired_dissipation_.tangential;
-  state.retired_work = retired_dissipation_.work;
+  state.retired_normal = energy_totals_.normal;
+  state.retired_tangential = energy_totals_.tangential;
+  state.retired_work = energy_totals_.work;
   state.initial_elastic_energy = initial_elastic_energy_;
   state.budget_started = budget_started_;
   state.last_force_x = real(pairs_.last_force_x);
   state.last_force_y = real(pairs_.last_force_y);
   state.last_force_z = real(pairs_.last_force_z);
-  state.retired_wall_work = retired_wall_work_;
+  state.retired_wall_work = energy_totals_.wall_work;
   state.built_x = built_x_;
   state.built_y = built_y_;
   state.built_z = built_z_;
@@ -157,10 +157,10 @@ void Simulation::restore_state(const KernelState& state) {
   std::copy(state.last_force_x.begin(), state.last_force_x.end(), pairs_.last_force_x.begin());
   std::copy(state.last_force_y.begin(), state.last_force_y.end(), pairs_.last_force_y.begin());
   std::copy(state.last_force_z.begin(), state.last_force_z.end(), pairs_.last_force_z.begin());
-  retired_dissipation_ = {state.retired_normal, state.retired_tangential, state.retired_work};
+  energy_totals_ = {state.retired_normal, state.retired_tangential, state.retired_work,
+                    state.retired_wall_work};
   initial_elastic_energy_ = state.initial_elastic_energy;
   budget_started_ = state.budget_started;
-  retired_wall_work_ = state.retired_wall_work;
   detail::build_gather_lists(pairs_, n);
   refresh_coefficients();
   // The wall candidates (assign_slices) are found from the built positions and walls.

@@ -30,25 +30,21 @@ struct WallPassArguments {
   // The step's pair-pass arguments: records, time steps, whether history is
   // stored and energy tracked; a grain's own sum is pass->pairs->sums[grain].
   const PairPassArguments* pass;
-  // Per particle, with energy tracked: what all walls dissipated by normal and
-  // by tangential damping, the work their forces took from the relative motion,
-  // and the work moving walls did on the grain, J.
-  double *energy_normal, *energy_tangential, *energy_contact_work, *energy_work;
 };
 
 // Candidates [begin, end) of one wall, a block's run: multiples of pair_padding
 // apart; entries from real_end on are padding.
-using WallPassFunction = void (*)(const WallPassArguments&, const WallPassWall&, std::size_t begin,
-                                  std::size_t end, std::size_t real_end);
+using WallPassFunction = EnergyFlow (*)(const WallPassArguments&, const WallPassWall&,
+                                        std::size_t begin, std::size_t end, std::size_t real_end);
 
-void wall_pass_scalar(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
-                      std::size_t);
-void wall_pass_sse4_2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
-                      std::size_t);
-void wall_pass_avx2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
-                    std::size_t);
-void wall_pass_avx512(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
-                      std::size_t);
+EnergyFlow wall_pass_scalar(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                            std::size_t);
+EnergyFlow wall_pass_sse4_2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                            std::size_t);
+EnergyFlow wall_pass_avx2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                          std::size_t);
+EnergyFlow wall_pass_avx512(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+                            std::size_t);
 
 WallPassFunction wall_pass_function(ForceKernel kernel);
 

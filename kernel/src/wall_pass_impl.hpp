@@ -31,6 +31,14 @@ template <class Real>
   }
 }
 
+// The lanes' indices 0, 1, …, as values.
+template <class Real>
+[[gnu::always_inline]] inline Real lane_index() {
+  alignas(simd_alignment) static constexpr double index[pair_padding] = {0.0, 1.0, 2.0, 3.0,
+                                                                         4.0, 5.0, 6.0, 7.0};
+  return Lanes<Real>::load(index);
+}
+
 // Whether the last pass left no wall force on any grain of the batch (energy
 // budget only; padding lanes repeat a real grain).
 template <class Real>
@@ -67,8 +75,8 @@ template <class Real, class Mask>
 }
 
 template <class Real>
-void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::size_t begin,
-               std::size_t end, std::size_t real_end) {
+EnergyFlow wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::size_t begin,
+                     std::size_t end, std::size_t real_end) {
   const PairPassArguments& args = *walls.pass;
   ParticleSum* const sums = args.pairs->sums.data();
   using L = Lanes<Real>;
@@ -82,6 +90,9 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
       wall_velocity_z(wall.velocity_z);
   const Real normal_x(-wall.normal_x), normal_y(-wall.normal_y), normal_z(-wall.normal_z);
   const Real history_time_step(args.history_time_step);
+  const Real time_step(args.time_step);
+  const bool accumulate_energy = args.store_history && args.track_energy;
+  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work, wall_work;
 
   for (std::size_t k = begin; k < end; k += L::width) {
     const std::int32_t* particle = &candidates.particle[k];
@@ -150,28 +161,27 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
 
     if (args.track_energy) {
       // As for pairs (pair_pass_impl.hpp): the dissipations, −½ (F_last + F)·u dt,
-      // and the work ½ (F_last + F)·v_wall dt a moving wall does on the grain.
+      // and the work ½ (F_last + F)·v_wall dt a moving wall does on the grain,
+      // of the batch's real grains (the padding repeats the last one).
+      if (accumulate_energy) {
+        const std::size_t batch = k;
+        const auto real = lane_index<Real>() < Real(static_cast<double>(valid));
+        const Real sum_x = gather_lanes<Real>(wall.last_force_x, particle) + out.force_x;
+        const Real sum_y = gather_lanes<Real>(wall.last_force_y, particle) + out.force_y;
+        const Real sum_z = gather_lanes<Real>(wall.last_force_z, particle) + out.force_z;
+        const Real power = sum_x * in.velocity_x + sum_y * in.velocity_y + sum_z * in.velocity_z;
+        const Real wall_power =
+            sum_x * wall_velocity_x + sum_y * wall_velocity_y + sum_z * wall_velocity_z;
+        normal_dissipation.add(batch, begin,
+                               select(real, out.normal_damping_power * time_step, zero));
+        tangential_dissipation.add(batch, begin,
+                                   select(real, out.tangential_damping_power * time_step, zero));
+        contact_work.subtract(batch, begin, select(real, Real(0.5) * power * time_step, zero));
+        wall_work.add(batch, begin, select(real, Real(0.5) * wall_power * time_step, zero));
+      }
       const Unpacked<Real> force_x(out.force_x), force_y(out.force_y), force_z(out.force_z);
-      const Unpacked<Real> velocity_x(in.velocity_x), velocity_y(in.velocity_y),
-          velocity_z(in.velocity_z);
-      const Unpacked<Real> normal_power(out.normal_damping_power),
-          tangential_power(out.tangential_damping_power);
-      const double dt = args.time_step;
       for (std::size_t lane = 0; lane < valid; ++lane) {
         const auto q = static_cast<std::size_t>(particle[lane]);
-        if (args.store_history) {
-          walls.energy_normal[q] += normal_power[lane] * dt;
-          walls.energy_tangential[q] += tangential_power[lane] * dt;
-          const double sum_x = wall.last_force_x[q] + force_x[lane];
-          const double sum_y = wall.last_force_y[q] + force_y[lane];
-          const double sum_z = wall.last_force_z[q] + force_z[lane];
-          walls.energy_contact_work[q] -=
-              0.5 *
-              (sum_x * velocity_x[lane] + sum_y * velocity_y[lane] + sum_z * velocity_z[lane]) * dt;
-          walls.energy_work[q] +=
-              0.5 * (sum_x * wall.velocity_x + sum_y * wall.velocity_y + sum_z * wall.velocity_z) *
-              dt;
-        }
         wall.last_force_x[q] = force_x[lane];
         wall.last_force_y[q] = force_y[lane];
         wall.last_force_z[q] = force_z[lane];
@@ -183,6 +193,14 @@ void wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::si
                              lever * out.torque_x, lever * out.torque_y, lever * out.torque_z};
     L::add_to_own_sums(sums, particle, columns, valid);
   }
+  EnergyFlow flow;
+  if (accumulate_energy) {
+    flow.normal = normal_dissipation.total();
+    flow.tangential = tangential_dissipation.total();
+    flow.work = contact_work.total();
+    flow.wall_work = wall_work.total();
+  }
+  return flow;
 }
 
 }  // namespace gouge::detail

@@ -206,5 +206,34 @@ TEST(EnergyBudget, SameBitsForAnyThreadCount) {
   EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
 }
 
+// The passes add each step's flows to running totals as eight partial sums,
+// one per entry index modulo 8, whatever the lane width (LaneSums,
+// pair_pass_impl.hpp): every kernel gives the scalar kernel's budget, bit for
+// bit, at one and two threads, with frictional walls.
+TEST(EnergyBudget, SameBitsForEveryForceKernel) {
+  int compared = 0;
+  for (int threads : {1, 2}) {
+    auto reference = sheared_packing(threads, 0.3, true);
+    reference->set_force_kernel(ForceKernel::scalar);
+    reference->run(300);
+    const EnergyBudget expected = reference->energy_budget();
+    EXPECT_GT(expected.normal_damping, 0.0);
+    for (ForceKernel kernel : {ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
+      if (!force_kernel_available(kernel)) continue;
+      SCOPED_TRACE(force_kernel_name(kernel));
+      auto sim = sheared_packing(threads, 0.3, true);
+      sim->set_force_kernel(kernel);
+      sim->run(300);
+      const EnergyBudget budget = sim->energy_budget();
+      EXPECT_EQ(std::memcmp(&budget, &expected, sizeof budget), 0)
+          << "threads " << threads << ": normal " << budget.normal_damping << " against "
+          << expected.normal_damping << ", work " << budget.boundary_work << " against "
+          << expected.boundary_work;
+      ++compared;
+    }
+  }
+  if (compared == 0) GTEST_SKIP() << "no SIMD kernel runs on this processor";
+}
+
 }  // namespace
 }  // namespace gouge::test

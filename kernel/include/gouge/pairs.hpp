@@ -59,11 +59,13 @@ struct PairList {
   AlignedVector<std::uint8_t> material_pair;
   // Tangential spring ξ of i against j, m. Zero when the pair is apart.
   AlignedVector<double> spring_x, spring_y, spring_z;
-  // Energy budget of this pair, J (accumulated when the simulation tracks
-  // energy; carried across rebuilds like the springs): dissipated by normal
-  // and by tangential damping, and the work the contact force took from the
-  // relative motion, −∫ F·u dt by the trapezoid rule in F, which is what
-  // velocity Verlet's kinetic energy actually loses to it.
+  // Energy budget of this pair as files written before the running totals
+  // kept it, J (carried across rebuilds like the springs, joining the totals
+  // when the pair leaves; zero in runs since, whose passes add the flows to
+  // Simulation's totals instead): dissipated by normal and by tangential
+  // damping, and the work the contact force took from the relative motion,
+  // −∫ F·u dt by the trapezoid rule in F, which is what velocity Verlet's
+  // kinetic energy actually loses to it.
   AlignedVector<double> dissipated_normal, dissipated_tangential, contact_work;
   // With energy tracked: the force on i of the last pass, N (the trapezoid's other end).
   AlignedVector<double> last_force_x, last_force_y, last_force_z;

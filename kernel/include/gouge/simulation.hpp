@@ -341,13 +341,18 @@ class Simulation {
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   std::vector<char> late_scratch_;               // cut_slices: which particles are late
-  struct DissipationTotals {
-    double normal = 0.0, tangential = 0.0, work = 0.0;  // J (work: contact work, see PairList)
+  // The energy budget's running totals, J: dissipated by normal and by
+  // tangential damping, the contacts' work (−½ (F_last + F)·u dt, summed), the
+  // moving walls' work. Each advancing step adds its flows here block by block
+  // (block_energy_); what a pair or particle still holds in its own arrays
+  // (files written before the totals, which kept the flows per pair and per
+  // grain) joins them when it leaves.
+  struct EnergyTotals {
+    double normal = 0.0, tangential = 0.0, work = 0.0, wall_work = 0.0;
   };
-  // Dissipation of pairs that left the list and of removed particles, J
-  // (friction: their tangential spring work, as in the pairs' own arrays).
-  DissipationTotals retired_dissipation_;
-  double retired_wall_work_ = 0.0;
+  EnergyTotals energy_totals_;
+  // Per block, the last advancing step's flows: normal, tangential, work, wall work (J).
+  std::vector<std::array<double, 4>> block_energy_;
   double initial_elastic_energy_ = 0.0;  // J, held by the contacts when the budget started
   bool budget_started_ = false;
   std::vector<std::array<int, 3>> wall_last_forces_;  // particle fields: each wall's last force
