@@ -109,7 +109,7 @@ struct SavedHistory {
   struct Entry {
     std::int64_t low_id, high_id;      // ids of the pair, low_id < high_id
     double x, y, z;                    // ξ of the low-id particle against the high-id one
-    double normal, tangential, work;   // J, the pair's energy budget so far
+    double normal, tangential, work;   // J, the pair's budget from a file of before the totals
     double force_x, force_y, force_z;  // N, last force on the low-id particle (energy tracking)
   };
   AlignedVector<Entry> entries;  // sorted by (low_id, high_id)

@@ -35,7 +35,7 @@ struct PairPassArguments {
   std::size_t particle_count;    // records in `kinematics`
   double history_time_step;      // dt, or 0 for a force evaluation that keeps the history
   bool store_history;            // false: springs are read, not written
-  bool track_energy;             // with store_history: accumulate each pair's dissipation
+  bool track_energy;             // keep last forces; with store_history: return the energy flows
   double time_step;              // s, to turn dissipated power into energy
   bool store_results;            // write PairList::results (Simulation::PairResults::keep)
 };

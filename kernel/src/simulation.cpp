@@ -188,6 +188,9 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
       energy_totals_.work += pairs_.contact_work[k];
       pairs_.dissipated_normal[k] = pairs_.dissipated_tangential[k] = pairs_.contact_work[k] = 0.0;
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
+      // Nothing left to remember either: the next rebuild's save_history keeps
+      // no entry for it (whose particles, renumbered to 0, may be gone).
+      pairs_.last_force_x[k] = pairs_.last_force_y[k] = pairs_.last_force_z[k] = 0.0;
       pairs_.first[k] = pairs_.second[k] = 0;
       pairs_.shift_x[k] = padding_shift;  // inert, like padding, until the rebuild drops it
     } else {

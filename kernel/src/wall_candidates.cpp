@@ -6,6 +6,7 @@
 // whose normal changes at all calls a rebuild: a slowly turning wall rebuilds
 // every step (none of gouge's set-ups turns one).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -59,25 +60,36 @@ void Simulation::assign_wall_candidates() {
       candidates.tangential_damping_ratio.push_back(c.tangential_damping_ratio);
       candidates.friction.push_back(c.friction);
     };
+    // The gap between the grain's surface and the plane at the build, m: −δ
+    // of the wall pass's δ = r − (n·x − offset), with a margin for the
+    // rounding of the two expressions.
+    const auto near = [&](std::size_t q) {
+      const double distance = wall.normal.x() * built_x_[q] + wall.normal.y() * built_y_[q] +
+                              wall.normal.z() * built_z_[q] - wall.offset;
+      const double radius = particles_.radius[q];
+      return distance - radius <= settings_.skin + 1e-12 * (radius + settings_.skin);
+    };
+    // A grain the wall has just left (it jumped or turned away) keeps its
+    // spring or last force until the pass evaluates it once more apart, as
+    // the contact's end must be seen.
+    const auto remembered = [&](std::size_t q) {
+      return springs[0][q] != 0.0 || springs[1][q] != 0.0 || springs[2][q] != 0.0 ||
+             last_force[0][q] != 0.0 || last_force[1][q] != 0.0 || last_force[2][q] != 0.0;
+    };
     for (std::size_t b = 0; b < blocks; ++b) {
       const Slice& block = blocks_[b];
       candidates.block_begin[b] = candidates.particle.size();
-      for (std::size_t q = block.free_begin; q < block.free_end && q < coefficients.size(); ++q) {
-        // The gap between the grain's surface and the plane at the build, m:
-        // −δ of the wall pass's δ = r − (n·x − offset), with a margin for the
-        // rounding of the two expressions.
-        const double distance = wall.normal.x() * built_x_[q] + wall.normal.y() * built_y_[q] +
-                                wall.normal.z() * built_z_[q] - wall.offset;
-        const double radius = particles_.radius[q];
-        const bool near = distance - radius <= settings_.skin + 1e-12 * (radius + settings_.skin);
-        // A grain the wall has just left (it jumped or turned away) keeps its
-        // spring or last force until the pass evaluates it once more apart,
-        // as the contact's end must be seen.
-        const bool remembered = springs[0][q] != 0.0 || springs[1][q] != 0.0 ||
-                                springs[2][q] != 0.0 || last_force[0][q] != 0.0 ||
-                                last_force[1][q] != 0.0 || last_force[2][q] != 0.0;
-        if (near || remembered) add(q);
-      }
+      const std::size_t end = std::min(block.free_end, coefficients.size());
+      // The near grains first, then those only remembered: a resume lists
+      // these again from the state of then (restore_state), when a pass apart
+      // has already forgotten the remembered ones, so they must be a tail
+      // whose loss moves no near grain to another place, since the energy
+      // flows' partial sums go by place in the list (LaneSums,
+      // pair_pass_impl.hpp) and a tail evaluated apart adds only zeros.
+      for (std::size_t q = block.free_begin; q < end; ++q)
+        if (near(q)) add(q);
+      for (std::size_t q = block.free_begin; q < end; ++q)
+        if (!near(q) && remembered(q)) add(q);
       candidates.block_real_end[b] = candidates.particle.size();
       // Whole SIMD batches: pad with copies of the block's last candidate.
       if (candidates.block_real_end[b] > candidates.block_begin[b]) {

@@ -13,7 +13,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "physics.hpp"
 #include "sheared_packing.hpp"
@@ -25,6 +28,16 @@ double dissipated(const EnergyBudget& b) {
   return b.normal_damping + b.tangential_damping + b.friction;
 }
 
+// The impacts' settings: one thread, dt 0.1 ns, skin 5 µm, the budget on.
+SimulationSettings impact_settings() {
+  SimulationSettings settings;
+  settings.time_step = 1e-10;
+  settings.skin = 5e-6;
+  settings.threads = 1;
+  settings.track_energy = true;
+  return settings;
+}
+
 // Two 60 µm spheres meet at `speed` along x with an offset in y (impact
 // parameter as a fraction of 2r), restitution e, friction μ.
 std::unique_ptr<Simulation> two_spheres(double speed, double offset, double friction,
@@ -32,11 +45,7 @@ std::unique_ptr<Simulation> two_spheres(double speed, double offset, double fric
   MaterialTable materials;
   const int grain = materials.add({"grain", youngs, poisson, density});
   materials.set_interaction(grain, grain, {friction, restitution});
-  SimulationSettings settings;
-  settings.time_step = 1e-10;
-  settings.skin = 5e-6;
-  settings.threads = 1;
-  settings.track_energy = true;
+  const SimulationSettings settings = impact_settings();
   auto sim = std::make_unique<Simulation>(settings, std::move(materials));
   // 1 µm apart in x before they touch, at x separation √((2r)² − y²).
   const double r = 60e-6, y = offset * 2.0 * r, x = std::sqrt(4.0 * r * r - y * y) + 1e-6;
@@ -70,11 +79,7 @@ FloorImpact sphere_over_floor(const Eigen::Vector3d& velocity, double restitutio
   const int grain = materials.add({"grain", youngs, poisson, density});
   const int wall = materials.add({"wall", youngs, poisson, density});
   materials.set_interaction(grain, wall, {0.3, restitution});
-  SimulationSettings settings;
-  settings.time_step = 1e-10;
-  settings.skin = 5e-6;
-  settings.threads = 1;
-  settings.track_energy = true;
+  const SimulationSettings settings = impact_settings();
   FloorImpact impact;
   impact.sim = std::make_unique<Simulation>(settings, std::move(materials));
   impact.sim->add_wall({"floor", {0.0, 0.0, 1.0}, 0.0, {0.0, 0.0, 0.0}, wall});
@@ -206,23 +211,32 @@ TEST(EnergyBudget, SameBitsForAnyThreadCount) {
   EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
 }
 
+// The sheared packing with the budget, frictional walls, and the z walls
+// sliding in their planes, so that they work on the grains.
+std::unique_ptr<Simulation> sheared_with_moving_walls(int threads, ForceKernel kernel) {
+  auto sim = sheared_packing(threads, 0.3, true);
+  sim->set_force_kernel(kernel);
+  sim->walls()[2].velocity = {0.3, 0.0, 0.0};
+  sim->walls()[3].velocity = {-0.2, 0.1, 0.0};
+  return sim;
+}
+
 // The passes add each step's flows to running totals as eight partial sums,
 // one per entry index modulo 8, whatever the lane width (LaneSums,
 // pair_pass_impl.hpp): every kernel gives the scalar kernel's budget, bit for
-// bit, at one and two threads, with frictional walls.
+// bit, at one and two threads, with frictional and moving walls.
 TEST(EnergyBudget, SameBitsForEveryForceKernel) {
   int compared = 0;
   for (int threads : {1, 2}) {
-    auto reference = sheared_packing(threads, 0.3, true);
-    reference->set_force_kernel(ForceKernel::scalar);
+    auto reference = sheared_with_moving_walls(threads, ForceKernel::scalar);
     reference->run(300);
     const EnergyBudget expected = reference->energy_budget();
     EXPECT_GT(expected.normal_damping, 0.0);
+    EXPECT_NE(expected.boundary_work, 0.0);
     for (ForceKernel kernel : {ForceKernel::sse4_2, ForceKernel::avx2, ForceKernel::avx512}) {
       if (!force_kernel_available(kernel)) continue;
       SCOPED_TRACE(force_kernel_name(kernel));
-      auto sim = sheared_packing(threads, 0.3, true);
-      sim->set_force_kernel(kernel);
+      auto sim = sheared_with_moving_walls(threads, kernel);
       sim->run(300);
       const EnergyBudget budget = sim->energy_budget();
       EXPECT_EQ(std::memcmp(&budget, &expected, sizeof budget), 0)
@@ -233,6 +247,105 @@ TEST(EnergyBudget, SameBitsForEveryForceKernel) {
     }
   }
   if (compared == 0) GTEST_SKIP() << "no SIMD kernel runs on this processor";
+}
+
+// Files written before the running totals kept the budget per pair and per
+// grain. A state holding such values keeps counting them, exactly, through
+// rebuilds (the pairs' values carried by id or, for pairs gone, joining the
+// totals) and particle removal, against the same state without them.
+TEST(EnergyBudget, ValuesKeptPerPairAndPerGrainStillCount) {
+  auto source = sheared_with_moving_walls(1, ForceKernel::automatic);
+  source->run(200);
+  const KernelState plain = source->save_state();
+  KernelState old = plain;
+  double normal = 0.0, work = 0.0, wall_work = 0.0;  // J, what the old values add
+  for (std::size_t k = 0; k < old.dissipated_normal.size(); k += 3) {
+    old.dissipated_normal[k] = 1e-9 * static_cast<double>(k % 7 + 1);
+    normal += old.dissipated_normal[k];
+    old.contact_work[k] = 2e-9;
+    work += 2e-9;
+  }
+  const int wall_normal = old.particles.field_index("wall_dissipated_normal");
+  const int wall_done = old.particles.field_index("wall_work");
+  for (std::size_t q = 0; q < old.particles.size(); q += 5) {
+    old.particles.field(wall_normal)[q] = 1e-9;
+    normal += 1e-9;
+    old.particles.field(wall_done)[q] = 3e-9;
+    wall_work += 3e-9;
+  }
+  auto with = sheared_with_moving_walls(1, ForceKernel::automatic);
+  auto without = sheared_with_moving_walls(1, ForceKernel::automatic);
+  with->restore_state(old);
+  without->restore_state(plain);
+  const auto expect_the_difference = [&](const char* when) {
+    const EnergyBudget a = with->energy_budget(), b = without->energy_budget();
+    EXPECT_NEAR(a.normal_damping - b.normal_damping, normal, 1e-9 * normal) << when;
+    EXPECT_NEAR(a.boundary_work - b.boundary_work, wall_work, 1e-9 * wall_work) << when;
+    // Friction is the remainder: the contacts' work less the dampings.
+    EXPECT_NEAR(a.friction - b.friction, work - normal, 1e-9 * work) << when;
+  };
+  expect_the_difference("restored");
+  const auto rebuilds = with->phase_times().rebuilds;
+  with->run(400);
+  without->run(400);
+  EXPECT_GE(with->phase_times().rebuilds - rebuilds, 3);
+  expect_the_difference("after rebuilds");
+  std::vector<std::int64_t> ids;
+  for (std::size_t q = 0; q < 200; q += 5)
+    ids.push_back(with->particles().id[q]);
+  with->remove_particles(ids);
+  without->remove_particles(ids);
+  with->run(100);
+  without->run(100);
+  expect_the_difference("after removal");
+}
+
+// Forty grains sliding on a frictional floor; one jumps 20 µm (four skins)
+// off it while in contact, so the next rebuild lists it only because it still
+// has a spring and a last force. Two steps later the state is saved and
+// resumed: the resumed run lists the wall's candidates anew, without that
+// grain, which the pass has forgotten by then. The budgets of the two runs
+// must stay bitwise equal (the remembered grains are listed after the near
+// ones, wall_candidates.cpp).
+TEST(EnergyBudget, ResumeAfterAGrainJumpsOffAWallKeepsItsBits) {
+  const auto floor_row = [] {
+    MaterialTable materials;
+    const int grain = materials.add({"grain", youngs, poisson, density});
+    const int wall = materials.add({"wall", youngs, poisson, density});
+    materials.set_interaction(grain, wall, {0.3, 0.5});
+    materials.set_interaction(grain, grain, {0.3, 0.5});
+    const SimulationSettings settings = impact_settings();
+    auto sim = std::make_unique<Simulation>(settings, std::move(materials));
+    sim->add_wall({"floor", {0.0, 0.0, 1.0}, 0.0, {0.0, 0.0, 0.0}, wall});
+    const double r = 60e-6;
+    for (int k = 0; k < 40; ++k) {
+      sim->add_particle({{200e-6 * k, 0.0, r - 0.05e-6},
+                         {1.0 + 0.1 * k, 0.3, -0.5},
+                         {0.0, 0.0, 100.0 * k},
+                         r,
+                         grain});
+    }
+    return sim;
+  };
+  auto original = floor_row();
+  original->run(5);
+  ParticleStore& p = original->particles();
+  const auto first = static_cast<std::size_t>(
+      std::min_element(p.position_x.begin(), p.position_x.end()) - p.position_x.begin());
+  p.position_z[first] += 20e-6;
+  original->run(2);  // the rebuild (the grain remembered), then a pass apart
+  const KernelState saved = original->save_state();
+  auto resumed = floor_row();
+  resumed->restore_state(saved);
+  int differing = 0;
+  for (int s = 0; s < 300; ++s) {
+    original->step();
+    resumed->step();
+    const EnergyBudget a = original->energy_budget(), b = resumed->energy_budget();
+    differing += std::memcmp(&a, &b, sizeof a) != 0 ? 1 : 0;
+  }
+  EXPECT_EQ(differing, 0) << "steps of 300 whose budgets differ";
+  expect_bitwise_equal(*original, *resumed);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // through a binary search of the sorted entries when they are not. Both must
 // give every new pair the same spring, so a run whose ids are spread a billion
 // apart follows the run with the file's ids bit for bit, and so does its
-// energy budget (whose retired part is summed in key order). The rebuild also
+// energy budget. The rebuild also
 // refuses an id used twice, by name.
 
 #include <gtest/gtest.h>

@@ -47,8 +47,10 @@ struct SimulationSettings {
   Box box;
   int threads = 0;  // 0: every core TBB sees
   ForceKernel force_kernel = ForceKernel::automatic;
-  // Accumulate the energy budget (dissipation per contact, work of the
-  // boundaries). Costs some memory traffic in the pair pass; off by default.
+  // Accumulate the energy budget (dissipation by damping and friction, work
+  // of the boundaries; energy_budget()). Each pair and wall contact keeps its
+  // last force, and the pass computes batches apart until it is zero: about
+  // 4 ns per grain-step on shear8k. Off by default; every gouge run has it on.
   bool track_energy = false;
 };
 

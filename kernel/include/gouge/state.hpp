@@ -20,13 +20,13 @@ struct KernelState {
   AlignedVector<std::int64_t> pair_first, pair_second;  // particle indices, i < j
   AlignedVector<double> pair_shift_x;                   // m, periodic image
   AlignedVector<double> spring_x, spring_y, spring_z;   // m, tangential springs ξ
-  // J, energy each pair has dissipated (normal damping, tangential damping, sliding)
+  // J, the budget each pair kept in files written before the running totals (below); zero since
   AlignedVector<double> dissipated_normal, dissipated_tangential, contact_work;
   AlignedVector<double> last_force_x, last_force_y, last_force_z;  // N, force on i of the last pass
   // J, the energy budget's running totals (Simulation::energy_totals_): dissipated by
   // normal and tangential damping, the contacts' work, the walls' work. (Named for
   // what they first held, the share of pairs and particles that are gone, when the
-  // flows were kept per pair: files of then still read, their arrays below.)
+  // flows were kept per pair: files of then still read, their arrays above.)
   double retired_normal = 0.0, retired_tangential = 0.0, retired_work = 0.0,
          retired_wall_work = 0.0;
   double initial_elastic_energy = 0.0;  // J, when the budget started
