@@ -502,12 +502,8 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // The energy budget's running totals take the step's flows block by block,
   // in block order, whoever computed them (EnergyFlow, pair_pass.hpp).
   if (advance && settings_.track_energy) {
-    for (const std::array<double, 4>& flow : block_energy_) {
-      energy_totals_.normal += flow[0];
-      energy_totals_.tangential += flow[1];
-      energy_totals_.work += flow[2];
-      energy_totals_.wall_work += flow[3];
-    }
+    for (const EnergyTotals& flow : block_energy_)
+      energy_totals_ += flow;
   }
   kinematics_current_ = false;  // the gather changed velocities
   grains_ahead_ = advance;      // and, after a step, did the grains' next first half

@@ -164,7 +164,6 @@ EnergyFlow wall_pass(const WallPassArguments& walls, const WallPassWall& wall, s
       // and the work ½ (F_last + F)·v_wall dt a moving wall does on the grain,
       // of the batch's real grains (the padding repeats the last one).
       if (accumulate_energy) {
-        const std::size_t batch = k;
         const auto real = lane_index<Real>() < Real(static_cast<double>(valid));
         const Real sum_x = gather_lanes<Real>(wall.last_force_x, particle) + out.force_x;
         const Real sum_y = gather_lanes<Real>(wall.last_force_y, particle) + out.force_y;
@@ -172,12 +171,11 @@ EnergyFlow wall_pass(const WallPassArguments& walls, const WallPassWall& wall, s
         const Real power = sum_x * in.velocity_x + sum_y * in.velocity_y + sum_z * in.velocity_z;
         const Real wall_power =
             sum_x * wall_velocity_x + sum_y * wall_velocity_y + sum_z * wall_velocity_z;
-        normal_dissipation.add(batch, begin,
-                               select(real, out.normal_damping_power * time_step, zero));
-        tangential_dissipation.add(batch, begin,
+        normal_dissipation.add(k, begin, select(real, out.normal_damping_power * time_step, zero));
+        tangential_dissipation.add(k, begin,
                                    select(real, out.tangential_damping_power * time_step, zero));
-        contact_work.subtract(batch, begin, select(real, Real(0.5) * power * time_step, zero));
-        wall_work.add(batch, begin, select(real, Real(0.5) * wall_power * time_step, zero));
+        contact_work.subtract(k, begin, select(real, Real(0.5) * power * time_step, zero));
+        wall_work.add(k, begin, select(real, Real(0.5) * wall_power * time_step, zero));
       }
       const Unpacked<Real> force_x(out.force_x), force_y(out.force_y), force_z(out.force_z);
       for (std::size_t lane = 0; lane < valid; ++lane) {

@@ -351,11 +351,17 @@ class Simulation {
   // grain) joins them when it leaves.
   struct EnergyTotals {
     double normal = 0.0, tangential = 0.0, work = 0.0, wall_work = 0.0;
+    EnergyTotals& operator+=(const EnergyTotals& other) {
+      normal += other.normal;
+      tangential += other.tangential;
+      work += other.work;
+      wall_work += other.wall_work;
+      return *this;
+    }
   };
   EnergyTotals energy_totals_;
-  // Per block, the last advancing step's flows: normal, tangential, work, wall work (J).
-  std::vector<std::array<double, 4>> block_energy_;
-  double initial_elastic_energy_ = 0.0;  // J, held by the contacts when the budget started
+  std::vector<EnergyTotals> block_energy_;  // per block, the last advancing step's flows
+  double initial_elastic_energy_ = 0.0;     // J, held by the contacts when the budget started
   bool budget_started_ = false;
   std::vector<std::array<int, 3>> wall_last_forces_;  // particle fields: each wall's last force
   std::array<int, 4> wall_energy_fields_{};  // per particle: wall dissipation (3) and wall work, J
