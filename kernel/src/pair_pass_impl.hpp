@@ -473,141 +473,222 @@ template <std::size_t width>
     __builtin_prefetch(record + l * line);
 }
 
+// One batch of pairs in contact (some lane touching, or, with the energy
+// budget, a force left from the last pass), from the pass's first stage to its
+// second: the contact's geometry and kinematics and the lever arms r' = r − δ/2.
+// Which lanes touch (Mask) and where the batch's entries start travel beside it.
 template <class Real>
-EnergyFlow pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+struct StagedBatch {
+  using Mask = decltype(Real(0.0) < Real(0.0));
+  ContactInput<Real> in;
+  Real lever_i, lever_j;  // m
+};
+
+// How many batches the pass's first stage takes before the second runs over
+// them (StagedBatch, about 9 kB with AVX-512, kept in L1). The pass is split
+// in two because one batch's work is one long chain of dependent latencies
+// (record loads, transposes, three square roots and a division, the law, the
+// transposes and adds into the sums), about 600 instructions: more than the
+// core's reorder window holds, so a batch hardly overlapped the one before.
+// Split, each stage's batches are independent and short enough to overlap.
+// Probe on shear8k's fixed state, one thread, AVX-512, built as the kernel is,
+// same bits: 20.8 -> 19.5 ns per grain for the pass (with the budget's test
+// fixed at compile time in both, below). A third stage for the sums, or a
+// first for the positions alone, was slower than two; 8, 16 or 32 batches the
+// same; moving the law's two roots of δ into the first stage no faster.
+inline constexpr std::size_t staged_batches = 16;
+
+// The pass's first stage for the batch at entry k: the positions, then, if any
+// pair touches (or, with the energy budget, kept a force), the motion and the
+// contact's geometry into `staged`, returning true. A batch with none needs no
+// more: on shear8k 765 of its 3666 batches of eight. It stores what the law
+// would have and returns false.
+template <class Real, bool track_energy>
+[[gnu::always_inline]] inline bool stage_geometry(
+    const PairPassArguments& args, std::size_t k, StagedBatch<Real>& staged,
+    typename StagedBatch<Real>::Mask& staged_touching) {
   using L = Lanes<Real>;
   using lane::max;
   using lane::select;
   using lane::sqrt;
   PairList& pairs = *args.pairs;
-  ParticleSum* const sums = pairs.sums.data();  // zeroed for this block by the caller
-  const Real history_time_step(args.history_time_step);
+  const Real zero(0.0);
+  prefetch_records_ahead<L::width>(args, pairs.first[k]);
+  const PartnerPositions<Real> i_position = L::positions(args.kinematics, &pairs.first[k]);
+  const PartnerPositions<Real> j_position = L::positions(args.kinematics, &pairs.second[k]);
+  // Separation x_j − x_i under the pair's periodic image.
+  const Real dx = j_position.x - i_position.x + L::load(&pairs.shift_x[k]);
+  const Real dy = j_position.y - i_position.y;
+  const Real dz = j_position.z - i_position.z;
+  const Real distance_squared = dx * dx + dy * dy + dz * dz;
+  // r_i + r_j from the records, as refresh_coefficients() stores it in
+  // PairList::radius_sum for the observers: same operands, same bits, and
+  // 8 bytes per pair less to stream.
+  const Real radius_sum = i_position.radius + j_position.radius;
+  const auto touching = distance_squared < radius_sum * radius_sum;
+
+  // Pairs only within the skin need nothing more, unless the energy budget
+  // must see the force of a contact that has just ended: with it tracked, a
+  // batch is skipped only if no pair of it touched in the last pass either.
+  // The law would then add nothing anywhere: zero forces, zero dissipation,
+  // and −½ (F_last + F)·u dt = 0 to the work (sums that start at +0 and so
+  // are never −0, on which adding a zero would show), so skipping keeps
+  // every bit. gouge-bench shear8k_step/simd_energy, one thread, with the
+  // walls skipped alike: 37.97 -> 32.89 ns per grain-step (medians of 5 in
+  // one run); every gouge run tracks the budget.
+  if (L::none(touching) && (!track_energy || no_last_force<Real>(pairs, k))) {
+    if (args.store_results) {
+      for (std::size_t lane = 0; lane < L::width; ++lane)
+        pairs.results[k + lane] = PairResult{};
+    }
+    if (args.store_history) {
+      L::store(&pairs.spring_x[k], zero);
+      L::store(&pairs.spring_y[k], zero);
+      L::store(&pairs.spring_z[k], zero);
+    }
+    if (track_energy) {  // ±0 stored as +0, as the law would
+      L::store(&pairs.last_force_x[k], zero);
+      L::store(&pairs.last_force_y[k], zero);
+      L::store(&pairs.last_force_z[k], zero);
+    }
+    return false;
+  }
+
+  const PartnerMotion<Real> i_motion = L::motion(args.kinematics, &pairs.first[k]);
+  const PartnerMotion<Real> j_motion = L::motion(args.kinematics, &pairs.second[k]);
+  const Real distance = sqrt(max(distance_squared, Real(1e-300)));
+  const Real inverse_distance = Real(1.0) / distance;
+  ContactInput<Real>& in = staged.in;
+  in.normal_x = dx * inverse_distance;
+  in.normal_y = dy * inverse_distance;
+  in.normal_z = dz * inverse_distance;
+  in.overlap = radius_sum - distance;
+  const Real half_overlap = select(touching, Real(0.5) * in.overlap, zero);
+
+  // u = v_i − v_j + (r_i' ω_i + r_j' ω_j) × n, with lever arms r' = r − δ/2.
+  const Real lever_i = i_position.radius - half_overlap;
+  const Real lever_j = j_position.radius - half_overlap;
+  const Real spin_x = lever_i * i_motion.spin_x + lever_j * j_motion.spin_x;
+  const Real spin_y = lever_i * i_motion.spin_y + lever_j * j_motion.spin_y;
+  const Real spin_z = lever_i * i_motion.spin_z + lever_j * j_motion.spin_z;
+  in.velocity_x =
+      i_motion.velocity_x - j_motion.velocity_x + spin_y * in.normal_z - spin_z * in.normal_y;
+  in.velocity_y =
+      i_motion.velocity_y - j_motion.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
+  in.velocity_z =
+      i_motion.velocity_z - j_motion.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
+  staged.lever_i = lever_i;
+  staged.lever_j = lever_j;
+  staged_touching = touching;
+  return true;
+}
+
+// The energy budget's three flows of a pair pass.
+template <class Real>
+struct PairEnergySums {
+  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work;
+};
+
+// The pass's second stage for one staged batch: the law, the springs, the
+// budget, and the contributions added to the particles' sums.
+template <class Real, bool track_energy>
+[[gnu::always_inline]] inline void apply_law(const PairPassArguments& args,
+                                             const StagedBatch<Real>& staged,
+                                             typename StagedBatch<Real>::Mask touching,
+                                             std::size_t k, std::size_t begin,
+                                             PairEnergySums<Real>& energy) {
+  using L = Lanes<Real>;
+  using lane::select;
+  PairList& pairs = *args.pairs;
+  const ContactInput<Real>& in = staged.in;
   const Real time_step(args.time_step);
+  const ContactCoefficients<Real> coefficients =
+      load_pair_coefficients<Real>(pairs, *args.materials, k);
+  TangentialSpring<Real> spring{L::load(&pairs.spring_x[k]), L::load(&pairs.spring_y[k]),
+                                L::load(&pairs.spring_z[k])};
+
+  const ContactOutput<Real> out =
+      hertz_mindlin(in, coefficients, spring, Real(args.history_time_step), touching);
+
+  if (args.store_history) {
+    L::store(&pairs.spring_x[k], spring.x);
+    L::store(&pairs.spring_y[k], spring.y);
+    L::store(&pairs.spring_z[k], spring.z);
+  }
   // With energy tracked, every pass records each pair's force (the trapezoid's
   // next end); a pass that advances history also accumulates the budget.
-  const bool track_energy = args.track_energy;
-  const bool accumulate_energy = args.store_history && args.track_energy;
-  const Real zero(0.0);
-  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work;
+  if (track_energy && args.store_history) {
+    energy.normal_dissipation.add(k, begin, out.normal_damping_power * time_step);
+    energy.tangential_dissipation.add(k, begin, out.tangential_damping_power * time_step);
+    // −½ (F_last + F) · u dt: the energy the contact takes from the motion this step.
+    const Real last_x = L::load(&pairs.last_force_x[k]), last_y = L::load(&pairs.last_force_y[k]),
+               last_z = L::load(&pairs.last_force_z[k]);
+    const Real power = (last_x + out.force_x) * in.velocity_x +
+                       (last_y + out.force_y) * in.velocity_y +
+                       (last_z + out.force_z) * in.velocity_z;
+    energy.contact_work.subtract(k, begin, Real(0.5) * power * time_step);
+  }
+  if (track_energy) {
+    L::store(&pairs.last_force_x[k], out.force_x);
+    L::store(&pairs.last_force_y[k], out.force_y);
+    L::store(&pairs.last_force_z[k], out.force_z);
+  }
+  if (args.store_results) {
+    const Real half_overlap = select(touching, Real(0.5) * in.overlap, Real(0.0));
+    L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
+                     out.torque_y, out.torque_z, half_overlap);
+  }
+  const Contribution<Real> contribution{out.force_x,
+                                        out.force_y,
+                                        out.force_z,
+                                        staged.lever_i * out.torque_x,
+                                        staged.lever_i * out.torque_y,
+                                        staged.lever_i * out.torque_z,
+                                        staged.lever_j * out.torque_x,
+                                        staged.lever_j * out.torque_y,
+                                        staged.lever_j * out.torque_z};
+  // The caller zeroed this block's sums.
+  L::add_to_sums(pairs.sums.data(), &pairs.first_sum[k], &pairs.second_sum[k], contribution);
+}
 
-  for (std::size_t k = begin; k < end; k += L::width) {
-    prefetch_records_ahead<L::width>(args, pairs.first[k]);
-    // The positions first: a batch with no pair in contact needs no more (on
-    // shear8k 765 of its 3666 batches of eight).
-    const PartnerPositions<Real> i_position = L::positions(args.kinematics, &pairs.first[k]);
-    const PartnerPositions<Real> j_position = L::positions(args.kinematics, &pairs.second[k]);
-    // Separation x_j − x_i under the pair's periodic image.
-    const Real dx = j_position.x - i_position.x + L::load(&pairs.shift_x[k]);
-    const Real dy = j_position.y - i_position.y;
-    const Real dz = j_position.z - i_position.z;
-    const Real distance_squared = dx * dx + dy * dy + dz * dz;
-    // r_i + r_j from the records, as refresh_coefficients() stores it in
-    // PairList::radius_sum for the observers: same operands, same bits, and
-    // 8 bytes per pair less to stream.
-    const Real radius_sum = i_position.radius + j_position.radius;
-    const auto touching = distance_squared < radius_sum * radius_sum;
-
-    // Pairs only within the skin need nothing more, unless the energy budget
-    // must see the force of a contact that has just ended: with it tracked, a
-    // batch is skipped only if no pair of it touched in the last pass either.
-    // The law would then add nothing anywhere: zero forces, zero dissipation,
-    // and −½ (F_last + F)·u dt = 0 to the work (sums that start at +0 and so
-    // are never −0, on which adding a zero would show), so skipping keeps
-    // every bit. gouge-bench shear8k_step/simd_energy, one thread, with the
-    // walls skipped alike: 37.97 -> 32.89 ns per grain-step (medians of 5 in
-    // one run); every gouge run tracks the budget.
-    if (L::none(touching) && (!track_energy || no_last_force<Real>(pairs, k))) {
-      if (args.store_results) {
-        for (std::size_t lane = 0; lane < L::width; ++lane)
-          pairs.results[k + lane] = PairResult{};
-      }
-      if (args.store_history) {
-        L::store(&pairs.spring_x[k], zero);
-        L::store(&pairs.spring_y[k], zero);
-        L::store(&pairs.spring_z[k], zero);
-      }
-      if (track_energy) {  // ±0 stored as +0, as the law would
-        L::store(&pairs.last_force_x[k], zero);
-        L::store(&pairs.last_force_y[k], zero);
-        L::store(&pairs.last_force_z[k], zero);
-      }
-      continue;
+// The pass with the energy budget tracked or not, fixed at compile time. The
+// run-time test in the first stage's skip, though never true without the
+// budget, cost the staged pass 9% (probe as above: 20.5 against 18.7 ns per
+// grain), the pass before the split 2% (21.3 against 20.8). gouge-bench
+// shear8k_step, both changes, medians of 5 in one run: 28.99 -> 27.50 ns per
+// grain-step at one thread (force 24.08 -> 22.56), 21.22 -> 20.21 at two,
+// 31.38 -> 29.43 with the budget at one.
+template <class Real, bool track_energy>
+EnergyFlow pair_pass_tracking(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+  constexpr std::size_t width = Lanes<Real>::width;
+  PairEnergySums<Real> energy;
+  StagedBatch<Real> staged[staged_batches];
+  typename StagedBatch<Real>::Mask touching[staged_batches];
+  std::size_t entry[staged_batches];
+  for (std::size_t chunk = begin; chunk < end; chunk += staged_batches * width) {
+    const std::size_t chunk_end = std::min(end, chunk + staged_batches * width);
+    std::size_t count = 0;
+    for (std::size_t k = chunk; k < chunk_end; k += width) {
+      entry[count] = k;
+      count += stage_geometry<Real, track_energy>(args, k, staged[count], touching[count]);
     }
-
-    const PartnerMotion<Real> i_motion = L::motion(args.kinematics, &pairs.first[k]);
-    const PartnerMotion<Real> j_motion = L::motion(args.kinematics, &pairs.second[k]);
-    const Real distance = sqrt(max(distance_squared, Real(1e-300)));
-    const Real inverse_distance = Real(1.0) / distance;
-    ContactInput<Real> in;
-    in.normal_x = dx * inverse_distance;
-    in.normal_y = dy * inverse_distance;
-    in.normal_z = dz * inverse_distance;
-    in.overlap = radius_sum - distance;
-    const Real half_overlap = select(touching, Real(0.5) * in.overlap, zero);
-
-    // u = v_i − v_j + (r_i' ω_i + r_j' ω_j) × n, with lever arms r' = r − δ/2.
-    const Real lever_i = i_position.radius - half_overlap;
-    const Real lever_j = j_position.radius - half_overlap;
-    const Real spin_x = lever_i * i_motion.spin_x + lever_j * j_motion.spin_x;
-    const Real spin_y = lever_i * i_motion.spin_y + lever_j * j_motion.spin_y;
-    const Real spin_z = lever_i * i_motion.spin_z + lever_j * j_motion.spin_z;
-    in.velocity_x =
-        i_motion.velocity_x - j_motion.velocity_x + spin_y * in.normal_z - spin_z * in.normal_y;
-    in.velocity_y =
-        i_motion.velocity_y - j_motion.velocity_y + spin_z * in.normal_x - spin_x * in.normal_z;
-    in.velocity_z =
-        i_motion.velocity_z - j_motion.velocity_z + spin_x * in.normal_y - spin_y * in.normal_x;
-
-    const ContactCoefficients<Real> coefficients =
-        load_pair_coefficients<Real>(pairs, *args.materials, k);
-    TangentialSpring<Real> spring{L::load(&pairs.spring_x[k]), L::load(&pairs.spring_y[k]),
-                                  L::load(&pairs.spring_z[k])};
-
-    const ContactOutput<Real> out =
-        hertz_mindlin(in, coefficients, spring, history_time_step, touching);
-
-    if (args.store_history) {
-      L::store(&pairs.spring_x[k], spring.x);
-      L::store(&pairs.spring_y[k], spring.y);
-      L::store(&pairs.spring_z[k], spring.z);
-    }
-    if (accumulate_energy) {
-      normal_dissipation.add(k, begin, out.normal_damping_power * time_step);
-      tangential_dissipation.add(k, begin, out.tangential_damping_power * time_step);
-      // −½ (F_last + F) · u dt: the energy the contact takes from the motion this step.
-      const Real last_x = L::load(&pairs.last_force_x[k]), last_y = L::load(&pairs.last_force_y[k]),
-                 last_z = L::load(&pairs.last_force_z[k]);
-      const Real power = (last_x + out.force_x) * in.velocity_x +
-                         (last_y + out.force_y) * in.velocity_y +
-                         (last_z + out.force_z) * in.velocity_z;
-      contact_work.subtract(k, begin, Real(0.5) * power * time_step);
-    }
-    if (track_energy) {
-      L::store(&pairs.last_force_x[k], out.force_x);
-      L::store(&pairs.last_force_y[k], out.force_y);
-      L::store(&pairs.last_force_z[k], out.force_z);
-    }
-    if (args.store_results)
-      L::store_results(&pairs.results[k], out.force_x, out.force_y, out.force_z, out.torque_x,
-                       out.torque_y, out.torque_z, half_overlap);
-    const Contribution<Real> contribution{out.force_x,
-                                          out.force_y,
-                                          out.force_z,
-                                          lever_i * out.torque_x,
-                                          lever_i * out.torque_y,
-                                          lever_i * out.torque_z,
-                                          lever_j * out.torque_x,
-                                          lever_j * out.torque_y,
-                                          lever_j * out.torque_z};
-    L::add_to_sums(sums, &pairs.first_sum[k], &pairs.second_sum[k], contribution);
+    // In entry order, so that every sum takes its pairs in the same order.
+    for (std::size_t b = 0; b < count; ++b)
+      apply_law<Real, track_energy>(args, staged[b], touching[b], entry[b], begin, energy);
   }
   EnergyFlow flow;
-  if (accumulate_energy) {
-    flow.normal = normal_dissipation.total();
-    flow.tangential = tangential_dissipation.total();
-    flow.work = contact_work.total();
+  if (track_energy && args.store_history) {
+    flow.normal = energy.normal_dissipation.total();
+    flow.tangential = energy.tangential_dissipation.total();
+    flow.work = energy.contact_work.total();
   }
   return flow;
+}
+
+template <class Real>
+EnergyFlow pair_pass(const PairPassArguments& args, std::size_t begin, std::size_t end) {
+  return args.track_energy ? pair_pass_tracking<Real, true>(args, begin, end)
+                           : pair_pass_tracking<Real, false>(args, begin, end);
 }
 
 }  // namespace gouge::detail
