@@ -15,7 +15,7 @@ namespace {
 
 CommandResult gouge(const std::vector<std::string>& arguments, const std::string& name) {
   return run_child(gouge_executable, arguments,
-                   ChildLogs::combined(std::filesystem::temp_directory_path() / (name + ".log")));
+                   ChildLogs::combined(fresh_directory("gouge-errors-log-" + name) / "output.log"));
 }
 
 void expect_refused(const CommandResult& result, const std::vector<std::string>& words) {
