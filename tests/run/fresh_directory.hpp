@@ -1,8 +1,8 @@
 #pragma once
 // A fresh, empty directory for the run suite's tests. Emptied when it is made again; removed,
-// with its sibling log (the directory's path + ".log", where the tests write a child's output),
-// when the test program ends with every test passed. After a failure they stay for a look, and
-// their paths are printed.
+// with its sibling logs (the directory's path + ".log", ".log2", where the tests write a child's
+// output), when the test program ends with every test passed. After a failure they stay for a look,
+// and their paths are printed.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -28,7 +28,11 @@ class FreshDirectoryCleaner : public ::testing::EmptyTestEventListener {
       if (unit_test.Passed()) {
         std::error_code ignored;
         std::filesystem::remove_all(path, ignored);
-        std::filesystem::remove(path.string() + ".log", ignored);
+        // Its sibling logs: NAME-PID.log, NAME-PID.log2, ...
+        const std::string prefix = path.filename().string() + ".";
+        for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ignored))
+          if (entry.path().filename().string().rfind(prefix, 0) == 0)
+            std::filesystem::remove(entry.path(), ignored);
       } else {
         std::cerr << "kept for a look: " << path.string() << "\n";
       }
