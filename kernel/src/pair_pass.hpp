@@ -8,6 +8,7 @@
 
 #include <cstddef>
 
+#include "gouge/energy_flow.hpp"
 #include "gouge/pairs.hpp"
 #include "gouge/simd.hpp"
 #include "kinematics.hpp"
@@ -40,22 +41,11 @@ struct PairPassArguments {
   bool store_results;            // write PairList::results (Simulation::PairResults::keep)
 };
 
-// What a pass that advances the step with the energy budget tracked adds to
-// it, J: dissipated by normal and by tangential damping, the work the
-// contacts took from the relative motion (−½ (F_last + F)·u dt), and the work
-// moving walls did on the grains. Each is the sum of eight partial sums, one
-// per entry index modulo 8 (LaneSums, pair_pass_impl.hpp), joined in that
-// order, so every instruction set, and any thread count, gives the same bits.
-struct EnergyFlow {
-  double normal = 0.0, tangential = 0.0, work = 0.0, wall_work = 0.0;
-  EnergyFlow& operator+=(const EnergyFlow& other) {
-    normal += other.normal;
-    tangential += other.tangential;
-    work += other.work;
-    wall_work += other.wall_work;
-    return *this;
-  }
-};
+// A pass that advances the step with the energy budget tracked returns what
+// it adds to the budget (EnergyFlow, gouge/energy_flow.hpp). Each flow is the
+// sum of eight partial sums, one per entry index modulo 8 (LaneSums,
+// pair_pass_impl.hpp), joined in that order, so every instruction set, and any
+// thread count, gives the same bits.
 
 // Processes pairs [begin, end); both are multiples of pair_padding.
 using PairPassFunction = EnergyFlow (*)(const PairPassArguments&, std::size_t begin,

@@ -401,7 +401,7 @@ template <class Real>
 // block's entries k, from a multiple of 8), whatever the lane width: one
 // register of eight lanes, two of four, four of two or eight doubles. total()
 // joins them in lane order. Every instruction set thus adds the same numbers
-// in the same order (EnergyFlow, pair_pass.hpp), and the pass keeps them in
+// in the same order (EnergyFlow, gouge/energy_flow.hpp), and the pass keeps them in
 // registers instead of adding into an array entry per pair (and, for walls,
 // per grain): gouge-bench shear8k_step/simd_energy, 31.08 -> 30.02 ns per
 // grain-step at one thread, 20.94 -> 19.99 at two (medians of 5 in one run).

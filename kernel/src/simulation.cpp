@@ -470,7 +470,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
         flow += wall_pass(wall_args, walls[w], candidates.block_begin[b],
                           candidates.block_begin[b + 1], candidates.block_real_end[b]);
       }
-      block_energy_[b] = {flow.normal, flow.tangential, flow.work, flow.wall_work};
+      block_energy_[b] = flow;
       // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
       gather_all_but(
@@ -500,9 +500,9 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                [&](std::size_t from, std::size_t to) { gather_grains(from, to, late_largest_); });
   for_each_run(late_members_, [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
   // The energy budget's running totals take the step's flows block by block,
-  // in block order, whoever computed them (EnergyFlow, pair_pass.hpp).
+  // in block order, whoever computed them (EnergyFlow, gouge/energy_flow.hpp).
   if (advance && settings_.track_energy) {
-    for (const EnergyTotals& flow : block_energy_)
+    for (const detail::EnergyFlow& flow : block_energy_)
       energy_totals_ += flow;
   }
   kinematics_current_ = false;  // the gather changed velocities

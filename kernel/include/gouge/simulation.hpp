@@ -22,6 +22,7 @@
 
 #include "gouge/boundaries.hpp"
 #include "gouge/contact_law.hpp"
+#include "gouge/energy_flow.hpp"
 #include "gouge/material.hpp"
 #include "gouge/pairs.hpp"
 #include "gouge/particles.hpp"
@@ -343,25 +344,13 @@ class Simulation {
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   std::vector<char> late_scratch_;               // cut_slices: which particles are late
-  // The energy budget's running totals, J: dissipated by normal and by
-  // tangential damping, the contacts' work (−½ (F_last + F)·u dt, summed), the
-  // moving walls' work. Each advancing step adds its flows here block by block
-  // (block_energy_); what a pair or particle still holds in its own arrays
-  // (files written before the totals, which kept the flows per pair and per
-  // grain) joins them when it leaves.
-  struct EnergyTotals {
-    double normal = 0.0, tangential = 0.0, work = 0.0, wall_work = 0.0;
-    EnergyTotals& operator+=(const EnergyTotals& other) {
-      normal += other.normal;
-      tangential += other.tangential;
-      work += other.work;
-      wall_work += other.wall_work;
-      return *this;
-    }
-  };
-  EnergyTotals energy_totals_;
-  std::vector<EnergyTotals> block_energy_;  // per block, the last advancing step's flows
-  double initial_elastic_energy_ = 0.0;     // J, held by the contacts when the budget started
+  // The energy budget's running totals (gouge/energy_flow.hpp). Each advancing
+  // step adds its flows here block by block (block_energy_); what a pair or
+  // particle still holds in its own arrays (files written before the totals,
+  // which kept the flows per pair and per grain) joins them when it leaves.
+  detail::EnergyFlow energy_totals_;
+  std::vector<detail::EnergyFlow> block_energy_;  // per block, the last advancing step's flows
+  double initial_elastic_energy_ = 0.0;           // J, held by the contacts when the budget started
   bool budget_started_ = false;
   std::vector<std::array<int, 3>> wall_last_forces_;  // particle fields: each wall's last force
   std::array<int, 4> wall_energy_fields_{};  // per particle: wall dissipation (3) and wall work, J
