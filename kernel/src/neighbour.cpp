@@ -454,9 +454,9 @@ const SavedHistory::Entry* find_entry(const SavedHistory& history, std::int64_t 
 
 }  // namespace
 
-Dissipation restore_history(const SavedHistory& history, PairList& pairs,
-                            const ParticleStore& particles) {
-  Dissipation retired;
+EnergyFlow restore_history(const SavedHistory& history, PairList& pairs,
+                           const ParticleStore& particles) {
+  EnergyFlow retired;
   if (history.entries.empty()) return retired;
   // Each entry matches at most one new pair (keys are unique), so the flags
   // are written without races.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gouge/boundaries.hpp"
+#include "gouge/energy_flow.hpp"
 #include "gouge/pairs.hpp"
 #include "gouge/particles.hpp"
 
@@ -123,15 +124,13 @@ struct SavedHistory {
   AlignedVector<std::uint32_t> kept;
   std::vector<std::uint32_t> fill;
 };
-struct Dissipation {
-  double normal = 0.0, tangential = 0.0, work = 0.0;  // J (see PairList)
-};
 // Saves the history of `pairs` into `history`, replacing what it held.
 void save_history(const PairList& pairs, const ParticleStore& particles, SavedHistory& history);
 // Gives the new pairs their history; returns what the pairs that are gone had
-// dissipated (summed in key order, so the same for any thread count).
-Dissipation restore_history(const SavedHistory& history, PairList& pairs,
-                            const ParticleStore& particles);
+// kept of the budget (files of before the running totals: PairList), summed in
+// key order, so the same for any thread count; its wall work is zero.
+EnergyFlow restore_history(const SavedHistory& history, PairList& pairs,
+                           const ParticleStore& particles);
 
 // Everything a rebuild keeps for the next one.
 struct RebuildScratch {

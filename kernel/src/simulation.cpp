@@ -183,9 +183,8 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
     const std::int64_t j = renumbered[static_cast<std::size_t>(pairs_.second[k])];
     if (i < 0 || j < 0) {
       // The pair goes with its particle; what it dissipated stays in the budget.
-      energy_totals_.normal += pairs_.dissipated_normal[k];
-      energy_totals_.tangential += pairs_.dissipated_tangential[k];
-      energy_totals_.work += pairs_.contact_work[k];
+      energy_totals_ += {pairs_.dissipated_normal[k], pairs_.dissipated_tangential[k],
+                         pairs_.contact_work[k], 0.0};
       pairs_.dissipated_normal[k] = pairs_.dissipated_tangential[k] = pairs_.contact_work[k] = 0.0;
       pairs_.spring_x[k] = pairs_.spring_y[k] = pairs_.spring_z[k] = 0.0;
       // Nothing left to remember either: the next rebuild's save_history keeps
@@ -200,10 +199,9 @@ void Simulation::remove_particles(const std::vector<std::int64_t>& ids) {
   }
   for (std::size_t q = 0; q < remove.size(); ++q) {
     if (!remove[q]) continue;
-    energy_totals_.normal += particles_.field(wall_energy_fields_[0])[q];
-    energy_totals_.tangential += particles_.field(wall_energy_fields_[1])[q];
-    energy_totals_.work += particles_.field(wall_energy_fields_[2])[q];
-    energy_totals_.wall_work += particles_.field(wall_energy_fields_[3])[q];
+    energy_totals_ +=
+        {particles_.field(wall_energy_fields_[0])[q], particles_.field(wall_energy_fields_[1])[q],
+         particles_.field(wall_energy_fields_[2])[q], particles_.field(wall_energy_fields_[3])[q]};
   }
   particles_.remove_if(remove);
   invalidate();
@@ -297,10 +295,7 @@ void Simulation::rebuild() {
                                " are allowed");
     detail::order_pairs_in_blocks(particles_, block_grain_bounds(), pairs_,
                                   rebuild_scratch_->pair_order);
-    const detail::Dissipation retired = detail::restore_history(history, pairs_, particles_);
-    energy_totals_.normal += retired.normal;
-    energy_totals_.tangential += retired.tangential;
-    energy_totals_.work += retired.work;
+    energy_totals_ += detail::restore_history(history, pairs_, particles_);
     refresh_coefficients();
   });
   // The wall candidates (assign_slices) are found from the built positions and walls.
