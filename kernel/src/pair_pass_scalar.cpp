@@ -8,7 +8,7 @@ EnergyFlow pair_pass_scalar(const PairPassArguments& args, std::size_t begin, st
   return pair_pass<double>(args, begin, end);
 }
 
-EnergyFlow wall_pass_scalar(const WallPassArguments& args, const WallPassWall& wall,
+EnergyFlow wall_pass_scalar(const PairPassArguments& args, const WallPassWall& wall,
                             std::size_t begin, std::size_t end, std::size_t real_end) {
   return wall_pass<double>(args, wall, begin, end, real_end);
 }

@@ -9,7 +9,7 @@ EnergyFlow pair_pass_sse4_2(const PairPassArguments& args, std::size_t begin, st
   return pair_pass<xsimd::batch<double, xsimd::sse4_2>>(args, begin, end);
 }
 
-EnergyFlow wall_pass_sse4_2(const WallPassArguments& args, const WallPassWall& wall,
+EnergyFlow wall_pass_sse4_2(const PairPassArguments& args, const WallPassWall& wall,
                             std::size_t begin, std::size_t end, std::size_t real_end) {
   return wall_pass<xsimd::batch<double, xsimd::sse4_2>>(args, wall, begin, end, real_end);
 }

@@ -407,7 +407,6 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const detail::PairPassFunction pass = detail::pair_pass_function(kernel_);
   ParticleSum* sums = pairs_.sums.data();
   ParticleStore& p = particles_;
-  const detail::WallPassArguments wall_args{&args};
   std::array<detail::WallPassWall, max_walls> walls{};
   const std::size_t wall_count = walls_.size();
   for (std::size_t w = 0; w < wall_count; ++w) {
@@ -462,8 +461,8 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
       detail::EnergyFlow flow = pass(args, block.pair_begin, block.pair_end);
       for (std::size_t w = 0; w < wall_count; ++w) {
         const WallCandidates& candidates = wall_candidates_[w];
-        flow += wall_pass(wall_args, walls[w], candidates.block_begin[b],
-                          candidates.block_begin[b + 1], candidates.block_real_end[b]);
+        flow += wall_pass(args, walls[w], candidates.block_begin[b], candidates.block_begin[b + 1],
+                          candidates.block_real_end[b]);
       }
       block_energy_[b] = flow;
       // The block's grains but its late ones.

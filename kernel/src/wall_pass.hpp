@@ -26,24 +26,20 @@ struct WallPassWall {
   double *last_force_x, *last_force_y, *last_force_z;
 };
 
-struct WallPassArguments {
-  // The step's pair-pass arguments: records, time steps, whether history is
-  // stored and energy tracked; a grain's own sum is pass->pairs->sums[grain].
-  const PairPassArguments* pass;
-};
-
 // Candidates [begin, end) of one wall, a block's run: multiples of pair_padding
-// apart; entries from real_end on are padding.
-using WallPassFunction = EnergyFlow (*)(const WallPassArguments&, const WallPassWall&,
+// apart; entries from real_end on are padding. The step's pair-pass arguments
+// give the records, time steps, whether history is stored and energy tracked;
+// a grain's own sum is args.pairs->sums[grain].
+using WallPassFunction = EnergyFlow (*)(const PairPassArguments&, const WallPassWall&,
                                         std::size_t begin, std::size_t end, std::size_t real_end);
 
-EnergyFlow wall_pass_scalar(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+EnergyFlow wall_pass_scalar(const PairPassArguments&, const WallPassWall&, std::size_t, std::size_t,
                             std::size_t);
-EnergyFlow wall_pass_sse4_2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+EnergyFlow wall_pass_sse4_2(const PairPassArguments&, const WallPassWall&, std::size_t, std::size_t,
                             std::size_t);
-EnergyFlow wall_pass_avx2(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+EnergyFlow wall_pass_avx2(const PairPassArguments&, const WallPassWall&, std::size_t, std::size_t,
                           std::size_t);
-EnergyFlow wall_pass_avx512(const WallPassArguments&, const WallPassWall&, std::size_t, std::size_t,
+EnergyFlow wall_pass_avx512(const PairPassArguments&, const WallPassWall&, std::size_t, std::size_t,
                             std::size_t);
 
 WallPassFunction wall_pass_function(ForceKernel kernel);

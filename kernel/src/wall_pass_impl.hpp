@@ -75,9 +75,8 @@ template <class Real, class Mask>
 }
 
 template <class Real>
-EnergyFlow wall_pass(const WallPassArguments& walls, const WallPassWall& wall, std::size_t begin,
+EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, std::size_t begin,
                      std::size_t end, std::size_t real_end) {
-  const PairPassArguments& args = *walls.pass;
   ParticleSum* const sums = args.pairs->sums.data();
   using L = Lanes<Real>;
   using lane::all;
