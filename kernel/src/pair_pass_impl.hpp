@@ -434,6 +434,16 @@ struct LaneSums {
   }
 };
 
+// A pass's four energy flows (EnergyFlow) as LaneSums; a pair pass leaves the
+// walls' work at zero.
+template <class Real>
+struct EnergySums {
+  LaneSums<Real> normal, tangential, work, wall_work;
+  EnergyFlow flow() const {
+    return {normal.total(), tangential.total(), work.total(), wall_work.total()};
+  }
+};
+
 // Whether the last pass left every pair of batch k without a force (so none
 // of them touched then), read from the energy budget's PairList::last_force.
 template <class Real>
@@ -583,12 +593,6 @@ template <class Real, bool track_energy>
   return true;
 }
 
-// The energy budget's three flows of a pair pass.
-template <class Real>
-struct PairEnergySums {
-  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work;
-};
-
 // The pass's second stage for one staged batch: the law, the springs, the
 // budget, and the contributions added to the particles' sums.
 template <class Real, bool track_energy>
@@ -596,7 +600,7 @@ template <class Real, bool track_energy>
                                              const StagedBatch<Real>& staged,
                                              typename StagedBatch<Real>::Mask touching,
                                              std::size_t k, std::size_t begin,
-                                             PairEnergySums<Real>& energy) {
+                                             EnergySums<Real>& energy) {
   using L = Lanes<Real>;
   using lane::select;
   PairList& pairs = *args.pairs;
@@ -618,15 +622,15 @@ template <class Real, bool track_energy>
   // With energy tracked, every pass records each pair's force (the trapezoid's
   // next end); a pass that advances history also accumulates the budget.
   if (track_energy && args.store_history) {
-    energy.normal_dissipation.add(k, begin, out.normal_damping_power * time_step);
-    energy.tangential_dissipation.add(k, begin, out.tangential_damping_power * time_step);
+    energy.normal.add(k, begin, out.normal_damping_power * time_step);
+    energy.tangential.add(k, begin, out.tangential_damping_power * time_step);
     // −½ (F_last + F) · u dt: the energy the contact takes from the motion this step.
     const Real last_x = L::load(&pairs.last_force_x[k]), last_y = L::load(&pairs.last_force_y[k]),
                last_z = L::load(&pairs.last_force_z[k]);
     const Real power = (last_x + out.force_x) * in.velocity_x +
                        (last_y + out.force_y) * in.velocity_y +
                        (last_z + out.force_z) * in.velocity_z;
-    energy.contact_work.subtract(k, begin, Real(0.5) * power * time_step);
+    energy.work.subtract(k, begin, Real(0.5) * power * time_step);
   }
   if (track_energy) {
     L::store(&pairs.last_force_x[k], out.force_x);
@@ -661,7 +665,7 @@ template <class Real, bool track_energy>
 template <class Real, bool track_energy>
 EnergyFlow pair_pass_tracking(const PairPassArguments& args, std::size_t begin, std::size_t end) {
   constexpr std::size_t width = Lanes<Real>::width;
-  PairEnergySums<Real> energy;
+  EnergySums<Real> energy;
   StagedBatch<Real> staged[staged_batches];
   typename StagedBatch<Real>::Mask touching[staged_batches];
   std::size_t entry[staged_batches];
@@ -676,13 +680,7 @@ EnergyFlow pair_pass_tracking(const PairPassArguments& args, std::size_t begin, 
     for (std::size_t b = 0; b < count; ++b)
       apply_law<Real, track_energy>(args, staged[b], touching[b], entry[b], begin, energy);
   }
-  EnergyFlow flow;
-  if (track_energy && args.store_history) {
-    flow.normal = energy.normal_dissipation.total();
-    flow.tangential = energy.tangential_dissipation.total();
-    flow.work = energy.contact_work.total();
-  }
-  return flow;
+  return track_energy && args.store_history ? energy.flow() : EnergyFlow{};
 }
 
 template <class Real>

@@ -91,7 +91,7 @@ EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, st
   const Real history_time_step(args.history_time_step);
   const Real time_step(args.time_step);
   const bool accumulate_energy = args.store_history && args.track_energy;
-  LaneSums<Real> normal_dissipation, tangential_dissipation, contact_work, wall_work;
+  EnergySums<Real> energy;
 
   for (std::size_t k = begin; k < end; k += L::width) {
     const std::int32_t* particle = &candidates.particle[k];
@@ -170,11 +170,11 @@ EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, st
         const Real power = sum_x * in.velocity_x + sum_y * in.velocity_y + sum_z * in.velocity_z;
         const Real wall_power =
             sum_x * wall_velocity_x + sum_y * wall_velocity_y + sum_z * wall_velocity_z;
-        normal_dissipation.add(k, begin, select(real, out.normal_damping_power * time_step, zero));
-        tangential_dissipation.add(k, begin,
-                                   select(real, out.tangential_damping_power * time_step, zero));
-        contact_work.subtract(k, begin, select(real, Real(0.5) * power * time_step, zero));
-        wall_work.add(k, begin, select(real, Real(0.5) * wall_power * time_step, zero));
+        energy.normal.add(k, begin, select(real, out.normal_damping_power * time_step, zero));
+        energy.tangential.add(k, begin,
+                              select(real, out.tangential_damping_power * time_step, zero));
+        energy.work.subtract(k, begin, select(real, Real(0.5) * power * time_step, zero));
+        energy.wall_work.add(k, begin, select(real, Real(0.5) * wall_power * time_step, zero));
       }
       const Unpacked<Real> force_x(out.force_x), force_y(out.force_y), force_z(out.force_z);
       for (std::size_t lane = 0; lane < valid; ++lane) {
@@ -190,14 +190,7 @@ EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, st
                              lever * out.torque_x, lever * out.torque_y, lever * out.torque_z};
     L::add_to_own_sums(sums, particle, columns, valid);
   }
-  EnergyFlow flow;
-  if (accumulate_energy) {
-    flow.normal = normal_dissipation.total();
-    flow.tangential = tangential_dissipation.total();
-    flow.work = contact_work.total();
-    flow.wall_work = wall_work.total();
-  }
-  return flow;
+  return accumulate_energy ? energy.flow() : EnergyFlow{};
 }
 
 }  // namespace gouge::detail
