@@ -1,0 +1,89 @@
+// machine/core_to_core: how long one cache line takes to go from one core to
+// another and back, the cost every cache line two threads share pays (the
+// force sums and records where the threads' blocks meet, the fork and join of
+// each parallel loop). It is what bounds shear8k's two-thread speed-up on a
+// given machine: on the 2-core machines here one way took 248 ns (round trip
+// 495 ns, a standalone ping-pong, 2026-12-18), some 800 cycles at 3.3 GHz.
+
+#include <benchmark/benchmark.h>
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+namespace {
+
+bool pin_to(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+}
+
+// Args: the two CPUs. The main thread writes odd values and waits for the
+// next even one; the partner answers each odd value with the even one after.
+void core_to_core(benchmark::State& state) {
+  const int first = static_cast<int>(state.range(0)), second = static_cast<int>(state.range(1));
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || !CPU_ISSET(first, &allowed) ||
+      !CPU_ISSET(second, &allowed)) {
+    state.SkipWithError(("CPUs " + std::to_string(first) + " and " + std::to_string(second) +
+                         " are not both available to this process")
+                            .c_str());
+    return;
+  }
+  constexpr std::int64_t trips = 100000;  // per iteration
+  alignas(64) std::atomic<std::int64_t> line{0};
+  std::atomic<bool> partner_pinned{false};
+  std::thread partner([&] {
+    partner_pinned = pin_to(second);
+    for (std::int64_t value = 1;; value += 2) {
+      std::int64_t seen = 0;
+      do {
+        seen = line.load(std::memory_order_acquire);
+        if (seen < 0) return;  // done
+      } while (seen < value);
+      line.store(value + 1, std::memory_order_release);
+    }
+  });
+  cpu_set_t previous;
+  pthread_getaffinity_np(pthread_self(), sizeof previous, &previous);
+  pin_to(first);
+  std::int64_t value = 1;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::int64_t t = 0; t < trips; ++t, value += 2) {
+      line.store(value, std::memory_order_release);
+      while (line.load(std::memory_order_acquire) != value + 1) {
+      }
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  line.store(-1, std::memory_order_release);
+  partner.join();
+  pthread_setaffinity_np(pthread_self(), sizeof previous, &previous);
+  if (!partner_pinned) {
+    state.SkipWithError("could not pin the partner thread");
+    return;
+  }
+  const double round_trips = static_cast<double>(state.iterations()) * static_cast<double>(trips);
+  state.counters["round_trip_ns"] = seconds * 1e9 / round_trips;
+  state.counters["one_way_ns"] = seconds * 1e9 / (2.0 * round_trips);
+}
+
+}  // namespace
+
+BENCHMARK(core_to_core)
+    ->Name("machine/core_to_core")
+    ->ArgNames({"cpu", "cpu"})
+    ->Args({0, 1})
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
