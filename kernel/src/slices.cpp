@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -139,7 +140,9 @@ void Simulation::assign_slices() {
   }
 
   // Where each pair's contributions go: its own block's particles directly,
-  // any other particle through a cross slot numbered in pair order.
+  // any other particle through the block's cross slot for it, one per block
+  // and particle, numbered in the order of the block's first pair that adds
+  // to it (the pair pass adds a block's pairs into it in pair order).
   std::vector<std::uint32_t> owner(n, 0);
   for (std::size_t b = 0; b < count; ++b) {
     std::fill(owner.begin() + static_cast<std::ptrdiff_t>(blocks_[b].free_begin),
@@ -153,10 +156,20 @@ void Simulation::assign_slices() {
   assign_with_room(pairs_.first_sum, padded, 0u);
   assign_with_room(pairs_.second_sum, padded, 0u);
   std::vector<std::uint32_t> slot_particle;  // the particle each cross slot belongs to
+  // One slot per block and particle, not one per pair: on shear8k 700 slots
+  // instead of 1549, so fewer lines to zero, to gather and, where the blocks
+  // of two threads meet, to fetch from the other core.
+  constexpr auto no_block = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> slot_block_of(n, no_block);  // the block whose slot slot_of holds
+  std::vector<std::uint32_t> slot_of(n, 0);
   const auto target = [&](std::size_t particle, std::size_t b) -> std::uint32_t {
     if (owner[particle] == b) return static_cast<std::uint32_t>(particle);
-    slot_particle.push_back(static_cast<std::uint32_t>(particle));
-    return static_cast<std::uint32_t>(n + slot_particle.size() - 1);
+    if (slot_block_of[particle] != b) {
+      slot_block_of[particle] = static_cast<std::uint32_t>(b);
+      slot_of[particle] = static_cast<std::uint32_t>(n + slot_particle.size());
+      slot_particle.push_back(static_cast<std::uint32_t>(particle));
+    }
+    return slot_of[particle];
   };
   std::vector<std::uint32_t>& slot_block = cross_slot_block_;
   slot_block.clear();

@@ -1,5 +1,6 @@
 // The pair pass adds each pair's force straight into its two particles' sums,
-// through cross slots where a pair joins two blocks (PairList::first_sum). Checked
+// through a cross slot where a pair joins two blocks, one per block and
+// particle, which several pairs may add to (PairList::first_sum). Checked
 // against an independent sum: every particle's force and torque rebuilt from
 // the per-pair results (each pair once per partner, by the gather lists) and
 // the wall contacts, on a packing cut into several blocks. And skipping the
@@ -64,7 +65,15 @@ TEST(PairSums, EveryParticleGetsEachOfItsPairsOnceAcrossBlocks) {
   const PairList& pairs = simulation->pairs();
   // The test means something only if some pairs join two blocks.
   ASSERT_GT(pairs.sums.size(), p.size() + 1) << "no cross slots: the packing is one block";
-  ASSERT_GT(pairs.cross_sums.size(), 100u);
+  ASSERT_GT(pairs.cross_sums.size(), 50u);
+  // And that some cross slots take several pairs (one slot per block and particle).
+  std::size_t cross_contributions = 0;
+  const std::size_t sink = pairs.sums.size() - 1;
+  for (std::size_t k = 0; k < pairs.count; ++k) {
+    for (const std::uint32_t target : {pairs.first_sum[k], pairs.second_sum[k]})
+      cross_contributions += target >= p.size() && target < sink ? 1 : 0;
+  }
+  ASSERT_GT(cross_contributions, pairs.cross_sums.size() + 20);
 
   const std::vector<Totals> expected = independent_totals(*simulation);
   int wrong = 0;

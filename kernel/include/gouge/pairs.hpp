@@ -78,16 +78,18 @@ struct PairList {
   // law: +F on i, −F on j): indices into `sums`. The pairs are cut into blocks
   // that do not depend on the thread count (Simulation::assign_slices); a
   // contribution to a particle of the pair's own block goes straight to that
-  // particle's sum (index = particle), one to a particle of another block to a
-  // cross slot of its own (index ≥ particle count), which only this pair
-  // writes. Padding entries point at the last sum, a sink nobody reads. So no
-  // two threads write one sum, and every sum is added up in pair order.
+  // particle's sum (index = particle), one to a particle of another block to
+  // the block's cross slot for that particle (index ≥ particle count), which
+  // only this block's pairs write. Padding entries point at the last sum, a
+  // sink nobody reads. So no two threads write one sum, and every sum is added
+  // up in pair order.
   AlignedVector<std::uint32_t> first_sum, second_sum;
   // Particles, then cross slots, then the sink: scratch of the force pass (after
   // an AVX-512 gather a grain's own sum may hold its cross slots folded in).
   AlignedVector<ParticleSum> sums;
   // Particle p's cross slots are cross_sums[cross_begin[p] … cross_begin[p+1]),
-  // in pair order; the gather adds them to the particle's own sum.
+  // one per block that adds to it, in slot order (by each block's first pair
+  // that does); the gather adds them to the particle's own sum.
   AlignedVector<std::uint32_t> cross_begin, cross_sums;
 
   // Each particle's pairs, for the per-particle observers (stress, potential
