@@ -47,15 +47,13 @@ void gather_all_but(std::size_t begin, std::size_t end, const std::vector<std::u
   gather(begin, end);
 }
 
-// Calls gather(from, to) for each run of consecutive indices in
-// indices[first … last) (sorted), so that whole groups of eight go through the
-// SIMD gather.
+// Calls gather(from, to) for each run of consecutive indices in `indices`
+// (sorted), so that whole groups of eight go through the SIMD gather.
 template <class Gather>
-void for_each_run(const std::vector<std::uint32_t>& indices, std::size_t first, std::size_t last,
-                  Gather gather) {
-  for (std::size_t e = first; e < last;) {
+void for_each_run(const std::vector<std::uint32_t>& indices, Gather gather) {
+  for (std::size_t e = 0; e < indices.size();) {
     std::size_t end = e + 1;
-    while (end < last && indices[end] == indices[end - 1] + 1)
+    while (end < indices.size() && indices[end] == indices[end - 1] + 1)
       ++end;
     gather(std::size_t{indices[e]}, std::size_t{indices[end - 1]} + 1);
     e = end;
@@ -450,7 +448,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // Each block: its pairs, each wall's force on its grains, then, while their
   // sums are still in cache, the gather of its grains but the late ones
   // (those another thread's block, or a later one, adds to).
-  const auto run_blocks = [&](std::size_t index) {
+  for_each_slice([&](std::size_t index) {
     const auto slice_start = std::chrono::steady_clock::now();
     const Slice& slice = slices_[index];
     double gather_seconds = 0.0;
@@ -484,45 +482,17 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
     slice_seconds_[index] += seconds_since(slice_start);  // for the thread balance
-  };
-  // A slice's late grains and members, once every block is done, in runs
-  // (whole groups of eight, assign_slices).
-  const auto gather_late = [&](std::size_t index) {
-    const auto gather_start = std::chrono::steady_clock::now();
-    const Slice& slice = slices_[index];
-    double largest_move = slice_largest_[index];
-    for_each_run(late_grains_, late_begin_[slice.block_begin], late_begin_[slice.block_end],
-                 [&](std::size_t from, std::size_t to) { gather_grains(from, to, largest_move); });
-    for_each_run(late_members_, late_member_begin_[index], late_member_begin_[index + 1],
-                 [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
-    slice_largest_[index] = largest_move;
-    slice_gather_seconds_[index] += seconds_since(gather_start);
-  };
-  // Each thread gathers its own slice's late particles, once every slice's
-  // blocks are done: a slice waits for the others' (SliceClaims). Before, this
-  // thread gathered them all after the loop, fetching the other thread's sums
-  // from its core and writing records that thread's next pass fetched back
-  // (shear8k at two threads: 6 µs of a 128 µs step, a cache line taking 230 ns
-  // from one core to the other).
-  SliceClaims& claims = arena_->claims;
-  claims.start_pass(slices_.size());
-  for_each_slice([&](std::size_t index) {
-    if (!claims.claim(index, index)) return;  // another thread ran it
-    run_blocks(index);
-    claims.finish(index);
-    // A slice no thread has taken yet (its thread has not come, or there are
-    // fewer threads than slices) is run here, so that waiting below ends.
-    for (std::size_t other = 0; other < slices_.size(); ++other) {
-      if (other != index && claims.claim(other, index)) {
-        run_blocks(other);
-        claims.finish(other);
-      }
-    }
-    claims.wait_for_all();
-    for (std::size_t ran = 0; ran < slices_.size(); ++ran)
-      if (claims.runner(ran) == index) gather_late(ran);
   });
   const auto rest_start = std::chrono::steady_clock::now();
+  // The rest, once every block is done: the late grains and members, on this
+  // thread alone, in runs (whole groups of eight, assign_slices). It is little
+  // work (on shear8k at two threads 252 grains and 46 plate spheres near the
+  // other thread's blocks), and shared out it took longer than alone, the other
+  // thread's share of sums coming from this one's cache.
+  late_largest_ = 0.0;
+  for_each_run(late_grains_,
+               [&](std::size_t from, std::size_t to) { gather_grains(from, to, late_largest_); });
+  for_each_run(late_members_, [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
   // The energy budget's running totals take the step's flows block by block,
   // in block order, whoever computed them (EnergyFlow, gouge/energy_flow.hpp).
   if (advance && settings_.track_energy) {

@@ -291,11 +291,12 @@ class Simulation {
   bool store_current_ = true;        // see PairResults
   // Whether the last step's gather did the free grains' first half of this
   // step ahead: their records hold x(t + dt) and the half-step velocities, and
-  // slice_largest_ their largest move. The store stays as the
+  // slice_largest_ and late_largest_ their largest move. The store stays as the
   // step left it: the step's end, or, after a step that skipped its results,
   // an older one (store_current_). Anything that may change the grains, the time step or the
   // slices clears it, and the next step integrates from the store (the same bits).
   bool grains_ahead_ = false;
+  double late_largest_ = 0.0;  // m², ahead: of the late grains
   bool rebuild_due_ = true;
   bool pair_results_current_ = false;
   bool forces_due_ = true;
