@@ -2,8 +2,10 @@
 // another and back, the cost every cache line two threads share pays (the
 // force sums and records where the threads' blocks meet, the fork and join of
 // each parallel loop). It is what bounds shear8k's two-thread speed-up on a
-// given machine: on the 2-core machines here one way took 248 ns (round trip
-// 495 ns, a standalone ping-pong, 2026-12-18), some 800 cycles at 3.3 GHz.
+// given machine: on the 2-core machines here one way took 209-249 ns most of
+// the time (some 800 cycles at 3.3 GHz) and 54-97 ns at others, the same
+// machine within the hour (2026-12-18), with 1.42x and 1.75x from one thread to
+// two on shear8k.
 
 #include <benchmark/benchmark.h>
 
