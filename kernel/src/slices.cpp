@@ -24,15 +24,13 @@ namespace {
 // move blocks, thread_balance.hpp). Smaller blocks mean more pairs
 // across blocks, whose j (or i) contribution takes the cross-slot detour, but
 // a finer cut for the thread balance: with 8 blocks on shear8k the two
-// threads' shares stayed 4/4 while one took 13.3 ns per grain-step of its own
+// threads' shares stayed 4/4 while one took 13.3 µs per grain-step of its own
 // and the other 10.9 (one core is often slower than the other here); with 16
-// (256 grains) they took 12.0 and 12.2, and the step 14.35/14.24 -> 13.29/13.19
+// (256 grains) they take 12.0 and 12.2, and the step 14.35/14.24 -> 13.29/13.19
 // ns per grain-step at two threads, 22.01/21.74 -> 22.08/21.90 at one (per-step
-// medians, alternating, with the cores close: a cache line 57 ns from one to
-// the other, machine/core_to_core). With them far apart (225 ns) 16 and 8 are
-// the same within noise: 15.59/15.47/15.91 against 15.30/15.68/15.90 at two
-// threads, 23.74/24.05/23.85 against 23.60/23.82/23.58 at one. 128 is slower
-// at one thread by 16%.
+// medians, alternating; gouge-bench, medians of 5: 16.26 -> 15.79 at two
+// threads, 24.66 -> 25.37 at one on CPU 0; `gouge run` 0.002 s at two threads
+// 11.1-11.5 -> 10.8-10.9 s). 128 is slower at one thread by 16%.
 constexpr std::size_t grains_per_block = 256;
 constexpr std::size_t largest_block_count = 64;
 // Particles per aligned group whose per-particle array entries share a cache line.
