@@ -22,16 +22,11 @@ namespace {
 // Free grains per block, at least: blocks are a power of two in number, so
 // that 1, 2, 4, … threads start with equal shares (the thread balance may then
 // move blocks, thread_balance.hpp). Smaller blocks mean more pairs
-// across blocks, whose j (or i) contribution takes the cross-slot detour, but
-// a finer cut for the thread balance: with 8 blocks on shear8k the two
-// threads' shares stayed 4/4 while one took 13.3 µs per grain-step of its own
-// and the other 10.9 (one core is often slower than the other here); with 16
-// (256 grains) they take 12.0 and 12.2, and the step 14.35/14.24 -> 13.29/13.19
-// ns per grain-step at two threads, 22.01/21.74 -> 22.08/21.90 at one (per-step
-// medians, alternating; gouge-bench, medians of 5: 16.26 -> 15.79 at two
-// threads, 24.66 -> 25.37 at one on CPU 0; `gouge run` 0.002 s at two threads
-// 11.1-11.5 -> 10.8-10.9 s). 128 is slower at one thread by 16%.
-constexpr std::size_t grains_per_block = 256;
+// across blocks, whose j (or i) contribution takes the cross-slot detour.
+// Since the gather runs inside the force pass, 512 beats 256 (gouge-bench
+// shear8k, fastest of 7 interleaved: 40.5 -> 38.4 ns per grain-step at one
+// thread, two unchanged; 1024 no better).
+constexpr std::size_t grains_per_block = 512;
 constexpr std::size_t largest_block_count = 64;
 // Particles per aligned group whose per-particle array entries share a cache line.
 constexpr std::size_t late_group = 8;

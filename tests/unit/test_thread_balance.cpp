@@ -117,9 +117,9 @@ TEST(ThreadBalance, AnyCutOfTheBlocksGivesTheSameBitsOnShear8k) {
   expect_bitwise_equal(*one, *two);
   expect_bitwise_equal(*one, *three);
   two->set_thread_shares({1, 0});
-  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({16, 0}));
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({8, 0}));
   three->set_thread_shares({1, 1, 2});
-  EXPECT_EQ(three->thread_blocks(), std::vector<std::size_t>({4, 4, 8}));
+  EXPECT_EQ(three->thread_blocks(), std::vector<std::size_t>({2, 2, 4}));
 }
 
 TEST(ThreadBalance, BadSharesAreRefusedByName) {
@@ -143,11 +143,11 @@ TEST(ThreadBalance, BadSharesAreRefusedByName) {
   EXPECT_EQ(refusal({0, 0}), "thread shares are all 0; allowed: at least one > 0");
   // Shares whose sum overflows are fine: only their proportions count.
   EXPECT_EQ(refusal({1e308, 1e308}), "accepted");
-  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({8, 8}));
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({4, 4}));
   EXPECT_EQ(refusal({1e308, 0}), "accepted");
-  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({16, 0}));
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({8, 0}));
   EXPECT_EQ(refusal({}), "accepted");
-  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({8, 8}));  // as before
+  EXPECT_EQ(two->thread_blocks(), std::vector<std::size_t>({4, 4}));  // as before
 }
 
 }  // namespace

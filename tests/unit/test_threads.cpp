@@ -47,7 +47,7 @@ TEST(Threads, OneAndTwoThreadsBitwiseEqualOnShearedPacking) {
   expect_bitwise_equal(*one, *two);
 }
 
-// Three threads as well: their runs of blocks (16 blocks, so 6, 5 and 5) cut
+// Three threads as well: their runs of blocks (8 blocks, so 2, 3 and 3) cut
 // the packing elsewhere, so other grains are gathered after the force pass
 // rather than inside it (Simulation::late_grains_).
 TEST(Threads, OneTwoAndThreeThreadsBitwiseEqualOnShear8k) {
