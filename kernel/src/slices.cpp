@@ -25,7 +25,12 @@ namespace {
 // across blocks, whose j (or i) contribution takes the cross-slot detour.
 // Since the gather runs inside the force pass, 512 beats 256 (gouge-bench
 // shear8k, fastest of 7 interleaved: 40.5 -> 38.4 ns per grain-step at one
-// thread, two unchanged; 1024 no better).
+// thread, two unchanged; 1024 no better). Measured again with one cross slot
+// per block and particle (2026-12-18, per-step medians, alternating): 256 gave
+// the thread balance a finer cut, which helped while one core ran slower than
+// the other, but cost one thread 1.6% (23.80 against 23.42, six runs, CPU 0)
+// and two threads 3% with the cores close (13.88/13.56/13.38 against
+// 13.24/13.29/13.02), and nothing with them far apart.
 constexpr std::size_t grains_per_block = 512;
 constexpr std::size_t largest_block_count = 64;
 // Particles per aligned group whose per-particle array entries share a cache line.
