@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -163,14 +162,12 @@ void Simulation::assign_slices() {
   std::vector<std::uint32_t> slot_particle;  // the particle each cross slot belongs to
   // One slot per block and particle, not one per pair: on shear8k 700 slots
   // instead of 1549, so fewer lines to zero, to gather and, where the blocks
-  // of two threads meet, to fetch from the other core.
-  constexpr auto no_block = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> slot_block_of(n, no_block);  // the block whose slot slot_of holds
-  std::vector<std::uint32_t> slot_of(n, 0);
+  // of two threads meet, to fetch from the other core. A particle's latest
+  // slot is block b's if it lies in b's range, which starts at cross_begin.
+  std::vector<std::uint32_t> slot_of(n, 0);  // each particle's latest cross slot (0: none)
   const auto target = [&](std::size_t particle, std::size_t b) -> std::uint32_t {
     if (owner[particle] == b) return static_cast<std::uint32_t>(particle);
-    if (slot_block_of[particle] != b) {
-      slot_block_of[particle] = static_cast<std::uint32_t>(b);
+    if (slot_of[particle] < blocks_[b].cross_begin) {
       slot_of[particle] = static_cast<std::uint32_t>(n + slot_particle.size());
       slot_particle.push_back(static_cast<std::uint32_t>(particle));
     }
