@@ -40,6 +40,12 @@ void core_to_core(benchmark::State& state) {
                             .c_str());
     return;
   }
+  cpu_set_t previous;
+  pthread_getaffinity_np(pthread_self(), sizeof previous, &previous);
+  if (!pin_to(first)) {
+    state.SkipWithError(("could not pin to CPU " + std::to_string(first)).c_str());
+    return;
+  }
   constexpr std::int64_t trips = 100000;  // per iteration
   alignas(64) std::atomic<std::int64_t> line{0};
   std::atomic<bool> partner_pinned{false};
@@ -54,9 +60,6 @@ void core_to_core(benchmark::State& state) {
       line.store(value + 1, std::memory_order_release);
     }
   });
-  cpu_set_t previous;
-  pthread_getaffinity_np(pthread_self(), sizeof previous, &previous);
-  pin_to(first);
   std::int64_t value = 1;
   double seconds = 0.0;
   for (auto _ : state) {
