@@ -90,8 +90,8 @@ struct Lanes<double> {
   }
   static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
                           const std::uint32_t* second_sum, const Contribution<double>& c) {
-    add_pair(sums[*first_sum], sums[*second_sum], c.force_x, c.force_y, c.force_z, c.torque_i_x,
-             c.torque_i_y, c.torque_i_z, c.torque_j_x, c.torque_j_y, c.torque_j_z);
+    add_pair(sum_at(sums, *first_sum), sum_at(sums, *second_sum), c.force_x, c.force_y, c.force_z,
+             c.torque_i_x, c.torque_i_y, c.torque_i_z, c.torque_j_x, c.torque_j_y, c.torque_j_z);
   }
   static void add_to_own_sums(ParticleSum* sums, const std::int32_t* particle,
                               const double* columns, std::size_t valid) {
@@ -216,9 +216,9 @@ template <class Real, class Arch>
   for (int column = 0; column < 9; ++column)
     columns[column]->store_aligned(lanes[column]);
   for (std::size_t lane = 0; lane < width; ++lane) {
-    add_pair(sums[first_sum[lane]], sums[second_sum[lane]], lanes[0][lane], lanes[1][lane],
-             lanes[2][lane], lanes[3][lane], lanes[4][lane], lanes[5][lane], lanes[6][lane],
-             lanes[7][lane], lanes[8][lane]);
+    add_pair(sum_at(sums, first_sum[lane]), sum_at(sums, second_sum[lane]), lanes[0][lane],
+             lanes[1][lane], lanes[2][lane], lanes[3][lane], lanes[4][lane], lanes[5][lane],
+             lanes[6][lane], lanes[7][lane], lanes[8][lane]);
   }
 }
 
@@ -288,10 +288,20 @@ template <class Real>
   __m512d i_rows[8], j_rows[8];
   transpose_to_rows(i_columns, i_rows);
   transpose_to_rows(j_columns, j_rows);
+  // The pairs in contact are sorted by i, so consecutive lanes often share it
+  // (about 2.7 pairs per i). Adding lane by lane through memory, each such lane
+  // loads the sum the lane before has just stored: a chain of store-to-load
+  // forwards. A run of lanes with the same i instead keeps its sum in a
+  // register, loaded at the run's first lane and stored at every lane: the
+  // same adds in the same order, ((s + a) + b) + c, so the same bits. No j of
+  // the run is its i (j > i), so the j adds between leave that sum alone.
+  __m512d running = _mm512_setzero_pd();
   for (int lane = 0; lane < 8; ++lane) {
-    double* i = &sums[first_sum[lane]].force_x;
-    _mm512_store_pd(i, _mm512_add_pd(_mm512_load_pd(i), i_rows[lane]));
-    double* j = &sums[second_sum[lane]].force_x;
+    double* i = &sum_at(sums, first_sum[lane]).force_x;
+    if (lane == 0 || first_sum[lane] != first_sum[lane - 1]) running = _mm512_load_pd(i);
+    running = _mm512_add_pd(running, i_rows[lane]);
+    _mm512_store_pd(i, running);
+    double* j = &sum_at(sums, second_sum[lane]).force_x;
     _mm512_store_pd(j, _mm512_add_pd(_mm512_load_pd(j), j_rows[lane]));
   }
 }

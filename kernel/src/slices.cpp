@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -189,6 +190,17 @@ void Simulation::assign_slices() {
   for (std::size_t k = real_pairs; k < padded; ++k)
     pairs_.first_sum[k] = pairs_.second_sum[k] = sink;
   assign_with_room(pairs_.sums, sink + 1, ParticleSum{});
+  // Slots to byte offsets (PairList::first_sum), which 32 bits hold up to 2^26 sums.
+  constexpr std::size_t sum_bytes = sizeof(ParticleSum);
+  if ((std::size_t{sink} + 1) * sum_bytes > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error(
+        "pair pass: " + std::to_string(sink + 1) +
+        " particle sums and cross slots, more than 32-bit byte offsets reach (" +
+        std::to_string(std::numeric_limits<std::uint32_t>::max() / sum_bytes) + ")");
+  for (std::size_t k = 0; k < padded; ++k) {
+    pairs_.first_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
+    pairs_.second_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
+  }
   // Each particle's cross slots, in slot (so pair) order.
   pairs_.cross_begin.assign(n + 1, 0);
   for (std::uint32_t particle : slot_particle)

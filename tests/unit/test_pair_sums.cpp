@@ -70,8 +70,10 @@ TEST(PairSums, EveryParticleGetsEachOfItsPairsOnceAcrossBlocks) {
   std::size_t cross_contributions = 0;
   const std::size_t sink = pairs.sums.size() - 1;
   for (std::size_t k = 0; k < pairs.count; ++k) {
-    for (const std::uint32_t target : {pairs.first_sum[k], pairs.second_sum[k]})
+    for (const std::uint32_t offset : {pairs.first_sum[k], pairs.second_sum[k]}) {
+      const std::size_t target = offset / sizeof(ParticleSum);
       cross_contributions += target >= p.size() && target < sink ? 1 : 0;
+    }
   }
   ASSERT_GT(cross_contributions, pairs.cross_sums.size() + 20);
 

@@ -38,6 +38,11 @@ struct alignas(64) ParticleSum {
   double unused[2];
 };
 
+// The sum `offset` bytes into `sums` (PairList::first_sum, second_sum).
+inline ParticleSum& sum_at(ParticleSum* sums, std::uint32_t offset) {
+  return *reinterpret_cast<ParticleSum*>(reinterpret_cast<char*>(sums) + offset);
+}
+
 // The index padding entries refer to: the last of n particles (0 when there are none).
 inline std::int32_t last_particle(std::size_t n) {
   return n == 0 ? 0 : static_cast<std::int32_t>(n - 1);
@@ -75,14 +80,16 @@ struct PairList {
   AlignedVector<PairResult> results;
 
   // Where the pair pass adds each pair's two contributions (Newton's third
-  // law: +F on i, −F on j): indices into `sums`. The pairs are cut into blocks
+  // law: +F on i, −F on j): slots of `sums`. The pairs are cut into blocks
   // that do not depend on the thread count (Simulation::assign_slices); a
   // contribution to a particle of the pair's own block goes straight to that
-  // particle's sum (index = particle), one to a particle of another block to
-  // the block's cross slot for that particle (index ≥ particle count), which
+  // particle's sum (slot = particle), one to a particle of another block to
+  // the block's cross slot for that particle (slot ≥ particle count), which
   // only this block's pairs write. Padding entries point at the last sum, a
   // sink nobody reads. So no two threads write one sum, and every sum is added
-  // up in pair order.
+  // up in pair order. Stored as byte offsets, slot × sizeof(ParticleSum)
+  // (sum_at()), which the pass adds to the array's address as they are: 64 is
+  // beyond the scale an x86 address takes, so a slot cost a shift more per sum.
   AlignedVector<std::uint32_t> first_sum, second_sum;
   // Particles, then cross slots, then the sink: scratch of the force pass (after
   // an AVX-512 gather a grain's own sum may hold its cross slots folded in).
