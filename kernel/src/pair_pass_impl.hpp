@@ -30,6 +30,24 @@ struct PartnerMotion {
   Real spin_x, spin_y, spin_z;
 };
 
+// Where a batch's records are, lane by lane: lane l's is records[index[l]]
+// (the grains of a wall, by particle index) or `offset[l]` bytes into records
+// (the particles of a pair, PairList::first_record): a pair's offsets are
+// stored, so that reading a record costs no multiply by the record's 96 bytes.
+struct RecordsByIndex {
+  const Kinematics* records;
+  const std::int32_t* index;
+  const Kinematics& operator[](std::size_t lane) const { return records[index[lane]]; }
+};
+struct RecordsByOffset {
+  const Kinematics* records;
+  const std::uint32_t* offset;
+  const Kinematics& operator[](std::size_t lane) const {
+    return *reinterpret_cast<const Kinematics*>(reinterpret_cast<const char*>(records) +
+                                                offset[lane]);
+  }
+};
+
 // What one pair adds to its particles: +F and r_i' (n × F_t) to i, −F and
 // r_j' (n × F_t) to j (DESIGN §2), N and N·m.
 template <class Real>
@@ -74,14 +92,14 @@ struct Lanes<double> {
   static double load(const double* p) { return *p; }
   static void store(double* p, double value) { *p = value; }
   static bool none(bool mask) { return !mask; }
-  [[gnu::always_inline]] static PartnerPositions<double> positions(const Kinematics* records,
-                                                                   const std::int32_t* index) {
-    const Kinematics& k = records[*index];
+  template <class Records>
+  [[gnu::always_inline]] static PartnerPositions<double> positions(const Records& records) {
+    const Kinematics& k = records[0];
     return {k.position_x, k.position_y, k.position_z, k.radius};
   }
-  [[gnu::always_inline]] static PartnerMotion<double> motion(const Kinematics* records,
-                                                             const std::int32_t* index) {
-    const Kinematics& k = records[*index];
+  template <class Records>
+  [[gnu::always_inline]] static PartnerMotion<double> motion(const Records& records) {
+    const Kinematics& k = records[0];
     return {k.velocity_x, k.velocity_y, k.velocity_z, k.spin_x, k.spin_y, k.spin_z};
   }
   static void store_results(PairResult* out, double fx, double fy, double fz, double tx, double ty,
@@ -103,15 +121,15 @@ struct Lanes<double> {
 
 #if defined(GOUGE_PAIR_PASS_SIMD)
 // Any instruction set: the records' fields `field` through the stack to `into`.
-template <class Real, std::size_t count>
-[[gnu::always_inline]] inline void load_fields(const Kinematics* records, const std::int32_t* index,
+template <class Real, std::size_t count, class Records>
+[[gnu::always_inline]] inline void load_fields(const Records& records,
                                                double Kinematics::*const (&field)[count],
                                                Real* const (&into)[count]) {
   constexpr std::size_t width = Real::size;
   alignas(simd_alignment) double columns[count][width];
   for (std::size_t lane = 0; lane < width; ++lane)
     for (std::size_t c = 0; c < count; ++c)
-      columns[c][lane] = records[index[lane]].*field[c];
+      columns[c][lane] = records[lane].*field[c];
   for (std::size_t c = 0; c < count; ++c)
     *into[c] = Real::load_aligned(columns[c]);
 }
@@ -135,11 +153,11 @@ inline constexpr bool has_record_transpose = false;
 
 // Quarter `quarter` (0: x, y, z, r; 1: vx, vy, vz, 1/m; 2: ωx, ωy, ωz, 1/I) of
 // four records, as four columns.
-[[gnu::always_inline]] inline void load_quarter(const Kinematics* records,
-                                                const std::int32_t* index, int quarter,
+template <class Records>
+[[gnu::always_inline]] inline void load_quarter(const Records& records, int quarter,
                                                 __m256d* columns, xsimd::avx2) {
   const auto row = [&](int lane) {
-    return _mm256_load_pd(reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter);
+    return _mm256_load_pd(reinterpret_cast<const double*>(&records[lane]) + 4 * quarter);
   };
   transpose4(row(0), row(1), row(2), row(3), columns);
 }
@@ -149,13 +167,11 @@ inline constexpr bool has_record_transpose<xsimd::avx2> = true;
 
 #if defined(__AVX512F__)
 // The same for eight records, as columns of eight lanes (transpose_avx512.hpp).
-[[gnu::always_inline]] inline void load_quarter(const Kinematics* records,
-                                                const std::int32_t* index, int quarter,
+template <class Records>
+[[gnu::always_inline]] inline void load_quarter(const Records& records, int quarter,
                                                 __m512d* columns, xsimd::avx512f) {
   rows_to_columns(
-      [&](int lane) {
-        return reinterpret_cast<const double*>(&records[index[lane]]) + 4 * quarter;
-      },
+      [&](int lane) { return reinterpret_cast<const double*>(&records[lane]) + 4 * quarter; },
       columns);
 }
 template <>
@@ -163,32 +179,29 @@ inline constexpr bool has_record_transpose<xsimd::avx512f> = true;
 #endif
 
 // A partner's position and radius: the records' first quarter.
-template <class Real, class Arch>
-[[gnu::always_inline]] inline PartnerPositions<Real> load_positions(const Kinematics* records,
-                                                                    const std::int32_t* index,
-                                                                    Arch) {
+template <class Real, class Arch, class Records>
+[[gnu::always_inline]] inline PartnerPositions<Real> load_positions(const Records& records, Arch) {
   if constexpr (has_record_transpose<Arch>) {
     typename Real::register_type c[4];
-    load_quarter(records, index, 0, c, Arch{});
+    load_quarter(records, 0, c, Arch{});
     return {c[0], c[1], c[2], c[3]};
   } else {
     PartnerPositions<Real> p;
     double Kinematics::*const fields[4] = {&Kinematics::position_x, &Kinematics::position_y,
                                            &Kinematics::position_z, &Kinematics::radius};
     Real* const into[4] = {&p.x, &p.y, &p.z, &p.radius};
-    load_fields(records, index, fields, into);
+    load_fields(records, fields, into);
     return p;
   }
 }
 
 // A partner's velocity and spin: the records' second and third quarters.
-template <class Real, class Arch>
-[[gnu::always_inline]] inline PartnerMotion<Real> load_motion(const Kinematics* records,
-                                                              const std::int32_t* index, Arch) {
+template <class Real, class Arch, class Records>
+[[gnu::always_inline]] inline PartnerMotion<Real> load_motion(const Records& records, Arch) {
   if constexpr (has_record_transpose<Arch>) {
     typename Real::register_type c[8];
-    load_quarter(records, index, 1, c, Arch{});
-    load_quarter(records, index, 2, c + 4, Arch{});
+    load_quarter(records, 1, c, Arch{});
+    load_quarter(records, 2, c + 4, Arch{});
     return {c[0], c[1], c[2], c[4], c[5], c[6]};
   } else {
     PartnerMotion<Real> m;
@@ -197,7 +210,7 @@ template <class Real, class Arch>
                                            &Kinematics::spin_y,     &Kinematics::spin_z};
     Real* const into[6] = {&m.velocity_x, &m.velocity_y, &m.velocity_z,
                            &m.spin_x,     &m.spin_y,     &m.spin_z};
-    load_fields(records, index, fields, into);
+    load_fields(records, fields, into);
     return m;
   }
 }
@@ -329,13 +342,13 @@ struct Lanes<xsimd::batch<double, Arch>> {
   static Real load(const double* p) { return Real::load_aligned(p); }
   static void store(double* p, const Real& value) { value.store_aligned(p); }
   static bool none(const xsimd::batch_bool<double, Arch>& mask) { return xsimd::none(mask); }
-  [[gnu::always_inline]] static PartnerPositions<Real> positions(const Kinematics* records,
-                                                                 const std::int32_t* index) {
-    return load_positions<Real>(records, index, Arch{});
+  template <class Records>
+  [[gnu::always_inline]] static PartnerPositions<Real> positions(const Records& records) {
+    return load_positions<Real>(records, Arch{});
   }
-  [[gnu::always_inline]] static PartnerMotion<Real> motion(const Kinematics* records,
-                                                           const std::int32_t* index) {
-    return load_motion<Real>(records, index, Arch{});
+  template <class Records>
+  [[gnu::always_inline]] static PartnerMotion<Real> motion(const Records& records) {
+    return load_motion<Real>(records, Arch{});
   }
 
   static void add_to_sums(ParticleSum* sums, const std::uint32_t* first_sum,
@@ -481,14 +494,15 @@ inline constexpr std::size_t record_lookahead = 192;
 // The records `record_lookahead` beyond particle i, as many cache lines as a
 // batch of `width` pairs advances i by: at most 40 bytes of records per pair
 // (the pairs in contact come first, about 2.5 per grain), so 48 bytes per pair.
+// i's record is `i_offset` bytes into the records (PairList::first_record).
 template <std::size_t width>
 [[gnu::always_inline]] inline void prefetch_records_ahead(const PairPassArguments& args,
-                                                          std::int32_t i) {
+                                                          std::uint32_t i_offset) {
   constexpr std::size_t line = 64;
   constexpr std::size_t lines = (width * 48 + line - 1) / line;
-  const std::size_t ahead =
-      std::min(static_cast<std::size_t>(i) + record_lookahead, args.particle_count - 1);
-  const char* record = reinterpret_cast<const char*>(args.kinematics + ahead);
+  const std::size_t ahead = std::min(std::size_t{i_offset} + record_lookahead * sizeof(Kinematics),
+                                     (args.particle_count - 1) * sizeof(Kinematics));
+  const char* record = reinterpret_cast<const char*>(args.kinematics) + ahead;
   for (std::size_t l = 0; l < lines; ++l)
     __builtin_prefetch(record + l * line);
 }
@@ -533,9 +547,11 @@ template <class Real, bool track_energy>
   using lane::sqrt;
   PairList& pairs = *args.pairs;
   const Real zero(0.0);
-  prefetch_records_ahead<L::width>(args, pairs.first[k]);
-  const PartnerPositions<Real> i_position = L::positions(args.kinematics, &pairs.first[k]);
-  const PartnerPositions<Real> j_position = L::positions(args.kinematics, &pairs.second[k]);
+  prefetch_records_ahead<L::width>(args, pairs.first_record[k]);
+  const RecordsByOffset i_records{args.kinematics, &pairs.first_record[k]};
+  const RecordsByOffset j_records{args.kinematics, &pairs.second_record[k]};
+  const PartnerPositions<Real> i_position = L::positions(i_records);
+  const PartnerPositions<Real> j_position = L::positions(j_records);
   // Separation x_j − x_i under the pair's periodic image.
   const Real dx = j_position.x - i_position.x + L::load(&pairs.shift_x[k]);
   const Real dy = j_position.y - i_position.y;
@@ -574,8 +590,8 @@ template <class Real, bool track_energy>
     return false;
   }
 
-  const PartnerMotion<Real> i_motion = L::motion(args.kinematics, &pairs.first[k]);
-  const PartnerMotion<Real> j_motion = L::motion(args.kinematics, &pairs.second[k]);
+  const PartnerMotion<Real> i_motion = L::motion(i_records);
+  const PartnerMotion<Real> j_motion = L::motion(j_records);
   const Real distance = sqrt(max(distance_squared, Real(1e-300)));
   const Real inverse_distance = Real(1.0) / distance;
   ContactInput<Real>& in = staged.in;

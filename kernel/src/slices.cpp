@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gouge/simulation.hpp"
+#include "kinematics.hpp"
 #include "thread_arena.hpp"
 
 namespace gouge {
@@ -200,6 +201,20 @@ void Simulation::assign_slices() {
   for (std::size_t k = 0; k < padded; ++k) {
     pairs_.first_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
     pairs_.second_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
+  }
+  // The pairs' records as byte offsets (PairList::first_record), up to 2^32 / 96 particles.
+  constexpr std::size_t record_bytes = sizeof(detail::Kinematics);
+  if (n * record_bytes > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error(
+        "pair pass: " + std::to_string(n) + " particles, more than 32-bit byte offsets reach (" +
+        std::to_string(std::numeric_limits<std::uint32_t>::max() / record_bytes) + ")");
+  assign_with_room(pairs_.first_record, padded, 0u);
+  assign_with_room(pairs_.second_record, padded, 0u);
+  for (std::size_t k = 0; k < padded; ++k) {
+    pairs_.first_record[k] =
+        static_cast<std::uint32_t>(static_cast<std::size_t>(pairs_.first[k]) * record_bytes);
+    pairs_.second_record[k] =
+        static_cast<std::uint32_t>(static_cast<std::size_t>(pairs_.second[k]) * record_bytes);
   }
   // Each particle's cross slots, in slot (so pair) order.
   pairs_.cross_begin.assign(n + 1, 0);

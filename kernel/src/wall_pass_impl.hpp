@@ -96,7 +96,8 @@ EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, st
   for (std::size_t k = begin; k < end; k += L::width) {
     const std::int32_t* particle = &candidates.particle[k];
     const std::size_t valid = real_end > k ? std::min(L::width, real_end - k) : 0;
-    const PartnerPositions<Real> grain = L::positions(args.kinematics, particle);
+    const RecordsByIndex records{args.kinematics, particle};
+    const PartnerPositions<Real> grain = L::positions(records);
     // δ = r − (n·x − offset), the expression wall_contacts() reports.
     const Real overlap = grain.radius - (wall_normal_x * grain.x + wall_normal_y * grain.y +
                                          wall_normal_z * grain.z - offset);
@@ -117,7 +118,7 @@ EnergyFlow wall_pass(const PairPassArguments& args, const WallPassWall& wall, st
       continue;
     }
 
-    const PartnerMotion<Real> motion = L::motion(args.kinematics, particle);
+    const PartnerMotion<Real> motion = L::motion(records);
     // wall_contact_input(): lever r − δ/2, u = v − v_wall + (r' ω) × n.
     const Real lever = grain.radius - Real(0.5) * select(touching, overlap, zero);
     const Real spin_x = lever * motion.spin_x, spin_y = lever * motion.spin_y,

@@ -52,6 +52,11 @@ struct PairList {
   std::size_t count = 0;  // real pairs; arrays are padded beyond it
   // Particle indices i < j; 32 bits, which the pair pass streams every step.
   AlignedVector<std::int32_t> first, second;
+  // The same particles as byte offsets into the pair pass's per-particle
+  // records (index × the record's 96 bytes), which the pass reads instead of
+  // `first` and `second`: an index cost two instructions more per record, 32
+  // per batch of eight pairs. Set with the sums' slots (Simulation::assign_slices).
+  AlignedVector<std::uint32_t> first_record, second_record;
   AlignedVector<double> shift_x;  // periodic image: x_j − x_i + shift_x is the minimum image, m
   // Coefficients (ContactCoefficients) and the contact distance r_i + r_j.
   AlignedVector<double> radius_sum, stiffness, damping, tangential_stiffness_ratio,
