@@ -308,11 +308,28 @@ template <class Real>
   // register, loaded at the run's first lane and stored at every lane: the
   // same adds in the same order, ((s + a) + b) + c, so the same bits. No j of
   // the run is its i (j > i), so the j adds between leave that sum alone.
+  // Without a branch: a lane that continues a run loads a row of zeros that
+  // nothing stores to (so its load waits on no store) and keeps the register.
+  // A branch on the run instead was as fast on shear8k but slower tiled
+  // (gouge-bench, one thread, medians of 4 in one run, from the lane-by-lane
+  // adds with slot indices to a branch and to this, both with byte offsets:
+  // shear8k_step 25.23 -> 24.22 and 24.19 ns per grain-step; scaling 4 tiles
+  // 28.23 -> 29.92 and 26.67; 16 tiles 35.22 -> 37.35 and 35.00): it
+  // mispredicts, and the more the pass waits on memory, the dearer that is. The optimiser is kept
+  // from turning the select back into a branch by hiding the mask from it.
+  alignas(64) static constexpr double zero_row[8] = {};
   __m512d running = _mm512_setzero_pd();
   for (int lane = 0; lane < 8; ++lane) {
     double* i = &sum_at(sums, first_sum[lane]).force_x;
-    if (lane == 0 || first_sum[lane] != first_sum[lane - 1]) running = _mm512_load_pd(i);
-    running = _mm512_add_pd(running, i_rows[lane]);
+    std::uintptr_t continues =
+        lane > 0 && first_sum[lane] == first_sum[lane - 1] ? ~std::uintptr_t{0} : 0;
+    __asm__("" : "+r"(continues));
+    const auto start =
+        reinterpret_cast<const double*>((reinterpret_cast<std::uintptr_t>(i) & ~continues) |
+                                        (reinterpret_cast<std::uintptr_t>(zero_row) & continues));
+    const auto keep = static_cast<__mmask8>(continues);
+    running =
+        _mm512_add_pd(_mm512_mask_blend_pd(keep, _mm512_load_pd(start), running), i_rows[lane]);
     _mm512_store_pd(i, running);
     double* j = &sum_at(sums, second_sum[lane]).force_x;
     _mm512_store_pd(j, _mm512_add_pd(_mm512_load_pd(j), j_rows[lane]));
