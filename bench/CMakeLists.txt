@@ -10,7 +10,7 @@ if(NOT GOUGE_BUILD_BENCH)
 endif()
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-add_executable(gouge-bench src/main.cpp src/core_to_core.cpp)
+add_executable(gouge-bench src/main.cpp src/core_to_core.cpp src/interruptions.cpp)
 target_link_libraries(gouge-bench PRIVATE gouge_bench_cases gouge_run benchmark::benchmark
                                           Threads::Threads)
 gouge_warnings(gouge-bench)

@@ -9,39 +9,29 @@
 
 #include <benchmark/benchmark.h>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <string>
 #include <thread>
 
+#include "pin.hpp"
+
 namespace {
 
-bool pin_to(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
+using gouge::bench::pin_to;
 
 // Args: the two CPUs. The main thread writes odd values and waits for the
 // next even one; the partner answers each odd value with the even one after.
 void core_to_core(benchmark::State& state) {
   const int first = static_cast<int>(state.range(0)), second = static_cast<int>(state.range(1));
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || !CPU_ISSET(first, &allowed) ||
-      !CPU_ISSET(second, &allowed)) {
+  if (!gouge::bench::available(first) || !gouge::bench::available(second)) {
     state.SkipWithError(("CPUs " + std::to_string(first) + " and " + std::to_string(second) +
                          " are not both available to this process")
                             .c_str());
     return;
   }
-  cpu_set_t previous;
-  pthread_getaffinity_np(pthread_self(), sizeof previous, &previous);
+  const gouge::bench::SavedAffinity previous;
   if (!pin_to(first)) {
     state.SkipWithError(("could not pin to CPU " + std::to_string(first)).c_str());
     return;
@@ -73,7 +63,6 @@ void core_to_core(benchmark::State& state) {
   }
   line.store(-1, std::memory_order_release);
   partner.join();
-  pthread_setaffinity_np(pthread_self(), sizeof previous, &previous);
   if (!partner_pinned) {
     state.SkipWithError("could not pin the partner thread");
     return;

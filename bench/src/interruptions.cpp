@@ -1,0 +1,73 @@
+// machine/interruptions: how much of one CPU's time a busy thread loses to
+// whatever runs instead of it (interrupts, the host of a virtual machine), as
+// gaps in a loop that only reads the clock. Quote it beside the timings: the
+// step benchmarks report wall time per step, and a gap in either thread's
+// slice delays a two-thread step by all of it. On the 2-core machines here
+// (2026-12-18) about 1150 gaps a second of 15-30 µs each (a timer tick's
+// worth, 1 kHz, with the host's share) and some 1000 of 2-4 µs took 2.9% of
+// a CPU; a shear8k step hit by one took some 16% longer, so its mean over
+// steps was 4-5% above its median.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "pin.hpp"
+
+namespace {
+
+// Arg: the CPU. Each iteration spins for half a second; a gap is a step of
+// the clock longer than `threshold` between two reads that are otherwise
+// some 20 ns apart.
+void interruptions(benchmark::State& state) {
+  const int cpu = static_cast<int>(state.range(0));
+  if (!gouge::bench::available(cpu)) {
+    state.SkipWithError(
+        ("CPU " + std::to_string(cpu) + " is not available to this process").c_str());
+    return;
+  }
+  const gouge::bench::SavedAffinity previous;
+  if (!gouge::bench::pin_to(cpu)) {
+    state.SkipWithError(("could not pin to CPU " + std::to_string(cpu)).c_str());
+    return;
+  }
+  using clock = std::chrono::steady_clock;
+  constexpr auto span = std::chrono::milliseconds(500);     // per iteration
+  constexpr auto threshold = std::chrono::microseconds(1);  // a read this late is a gap
+  std::int64_t gaps = 0;
+  clock::duration lost{0}, longest{0}, spun{0};
+  for (auto _ : state) {
+    const auto start = clock::now();
+    auto last = start;
+    while (last - start < span) {
+      const auto now = clock::now();
+      const auto step = now - last;
+      if (step > threshold) {
+        ++gaps;
+        lost += step;
+        if (step > longest) longest = step;
+      }
+      last = now;
+    }
+    spun += last - start;
+  }
+  const double seconds = std::chrono::duration<double>(spun).count();
+  const double lost_seconds = std::chrono::duration<double>(lost).count();
+  state.counters["lost_percent"] = 100.0 * lost_seconds / seconds;
+  state.counters["gaps_per_second"] = static_cast<double>(gaps) / seconds;
+  state.counters["mean_gap_us"] = gaps > 0 ? 1e6 * lost_seconds / static_cast<double>(gaps) : 0.0;
+  state.counters["longest_gap_us"] = 1e6 * std::chrono::duration<double>(longest).count();
+}
+
+}  // namespace
+
+BENCHMARK(interruptions)
+    ->Name("machine/interruptions")
+    ->ArgName("cpu")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
