@@ -31,7 +31,11 @@ void core_to_core(benchmark::State& state) {
                             .c_str());
     return;
   }
-  const gouge::bench::SavedAffinity previous;
+  gouge::bench::SavedAffinity previous;
+  if (!previous.saved()) {
+    state.SkipWithError("could not read this thread's CPUs, to put them back after pinning");
+    return;
+  }
   if (!pin_to(first)) {
     state.SkipWithError(("could not pin to CPU " + std::to_string(first)).c_str());
     return;
@@ -63,6 +67,10 @@ void core_to_core(benchmark::State& state) {
   }
   line.store(-1, std::memory_order_release);
   partner.join();
+  if (!previous.restore()) {
+    state.SkipWithError("could not put this thread's CPUs back after pinning");
+    return;
+  }
   if (!partner_pinned) {
     state.SkipWithError("could not pin the partner thread");
     return;

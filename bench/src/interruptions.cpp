@@ -1,12 +1,14 @@
 // machine/interruptions: how much of one CPU's time a busy thread loses to
-// whatever runs instead of it (interrupts, the host of a virtual machine), as
-// gaps in a loop that only reads the clock. Quote it beside the timings: the
-// step benchmarks report wall time per step, and a gap in either thread's
-// slice delays a two-thread step by all of it. On the 2-core machines here
-// (2026-12-18) about 1150 gaps a second of 15-30 µs each (a timer tick's
-// worth, 1 kHz, with the host's share) and some 1000 of 2-4 µs took 2.9% of
-// a CPU; a shear8k step hit by one took some 16% longer, so its mean over
-// steps was 4-5% above its median.
+// whatever runs instead of it (interrupts, the host of a virtual machine, any
+// other process: run it on an otherwise idle machine), as gaps in a loop that
+// only reads the clock. Quote it beside the timings: the step benchmarks report
+// wall time per step, and a gap in either thread's slice delays a two-thread
+// step by all of it. On the 2-core machines here (2026-12-18) 2.4-3.4% of each
+// CPU went this way: some 1150 gaps a second of 15-30 µs (a 1 kHz timer tick,
+// lengthened by the host) and some 1000 of 2-4 µs. In a trace of shear8k steps
+// at one thread, the steps such a tick hit (one in five or six) took 25.3 ns
+// per grain-step at the 90th percentile against a median of 21.8, and the
+// mean over steps was 4.6% above the median.
 
 #include <benchmark/benchmark.h>
 
@@ -19,8 +21,9 @@
 namespace {
 
 // Arg: the CPU. Each iteration spins for half a second; a gap is a step of
-// the clock longer than `threshold` between two reads that are otherwise
-// some 20 ns apart.
+// the clock longer than `threshold` between two reads that are otherwise tens
+// of nanoseconds apart (ns_per_read); gaps shorter than the threshold are not
+// counted, so the loss is a lower bound.
 void interruptions(benchmark::State& state) {
   const int cpu = static_cast<int>(state.range(0));
   if (!gouge::bench::available(cpu)) {
@@ -28,7 +31,11 @@ void interruptions(benchmark::State& state) {
         ("CPU " + std::to_string(cpu) + " is not available to this process").c_str());
     return;
   }
-  const gouge::bench::SavedAffinity previous;
+  gouge::bench::SavedAffinity previous;
+  if (!previous.saved()) {
+    state.SkipWithError("could not read this thread's CPUs, to put them back after pinning");
+    return;
+  }
   if (!gouge::bench::pin_to(cpu)) {
     state.SkipWithError(("could not pin to CPU " + std::to_string(cpu)).c_str());
     return;
@@ -36,13 +43,14 @@ void interruptions(benchmark::State& state) {
   using clock = std::chrono::steady_clock;
   constexpr auto span = std::chrono::milliseconds(500);     // per iteration
   constexpr auto threshold = std::chrono::microseconds(1);  // a read this late is a gap
-  std::int64_t gaps = 0;
+  std::int64_t gaps = 0, reads = 0;
   clock::duration lost{0}, longest{0}, spun{0};
   for (auto _ : state) {
     const auto start = clock::now();
     auto last = start;
     while (last - start < span) {
       const auto now = clock::now();
+      ++reads;
       const auto step = now - last;
       if (step > threshold) {
         ++gaps;
@@ -53,12 +61,25 @@ void interruptions(benchmark::State& state) {
     }
     spun += last - start;
   }
+  if (!previous.restore()) {
+    state.SkipWithError("could not put this thread's CPUs back after pinning");
+    return;
+  }
   const double seconds = std::chrono::duration<double>(spun).count();
   const double lost_seconds = std::chrono::duration<double>(lost).count();
+  const double ns_per_read = 1e9 * (seconds - lost_seconds) / static_cast<double>(reads - gaps);
+  // A clock this slow to read (no vDSO) makes every read a gap: nothing measured.
+  if (ns_per_read > 200.0) {
+    state.SkipWithError(("the clock takes " + std::to_string(ns_per_read) +
+                         " ns to read, too slow to see gaps of a microsecond")
+                            .c_str());
+    return;
+  }
   state.counters["lost_percent"] = 100.0 * lost_seconds / seconds;
   state.counters["gaps_per_second"] = static_cast<double>(gaps) / seconds;
   state.counters["mean_gap_us"] = gaps > 0 ? 1e6 * lost_seconds / static_cast<double>(gaps) : 0.0;
   state.counters["longest_gap_us"] = 1e6 * std::chrono::duration<double>(longest).count();
+  state.counters["ns_per_read"] = ns_per_read;
 }
 
 }  // namespace

@@ -4,34 +4,46 @@
 #include <pthread.h>
 #include <sched.h>
 
-#include <string>
-
 namespace gouge::bench {
 
+// Whether this process may run on `cpu`.
+inline bool available(int cpu) {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  return sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_ISSET(cpu, &allowed);
+}
+
 inline bool pin_to(int cpu) {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
 
-// Whether this process may run on `cpu`.
-inline bool available(int cpu) {
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  return sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_ISSET(cpu, &allowed);
-}
-
-// The calling thread's CPUs, to put back after pinning.
+// The calling thread's CPUs, put back by restore() or at the end of scope, so
+// that a pinned benchmark leaves no thread (nor the TBB workers it would
+// start later) on one CPU.
 class SavedAffinity {
  public:
-  SavedAffinity() { pthread_getaffinity_np(pthread_self(), sizeof set_, &set_); }
-  ~SavedAffinity() { pthread_setaffinity_np(pthread_self(), sizeof set_, &set_); }
+  SavedAffinity() : saved_(pthread_getaffinity_np(pthread_self(), sizeof set_, &set_) == 0) {}
+  ~SavedAffinity() { restore(); }
   SavedAffinity(const SavedAffinity&) = delete;
   SavedAffinity& operator=(const SavedAffinity&) = delete;
 
+  bool saved() const { return saved_; }
+  // Whether the CPUs are back (false if they could not be read or set).
+  bool restore() {
+    if (!saved_) return false;
+    if (!restored_) restored_ = pthread_setaffinity_np(pthread_self(), sizeof set_, &set_) == 0;
+    return restored_;
+  }
+
  private:
   cpu_set_t set_{};
+  bool saved_ = false;
+  bool restored_ = false;
 };
 
 }  // namespace gouge::bench

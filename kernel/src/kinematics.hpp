@@ -12,6 +12,8 @@
 // step's first half already (Simulation::grains_ahead_): the gather did it
 // while the grain's force and velocities were in registers.
 
+#include <cstddef>
+
 #include "gouge/aligned.hpp"
 
 namespace gouge::detail {
@@ -24,6 +26,10 @@ struct alignas(32) Kinematics {
   double inverse_inertia;                             // 1/(kg m²)
 };
 static_assert(sizeof(Kinematics) == 96);
+
+// The most particles a simulation holds: the pair pass finds a pair's records
+// by 32-bit byte offsets (PairList::first_record), index × 96 < 2^32.
+inline constexpr std::size_t largest_particle_count = 0xFFFFFFFFu / sizeof(Kinematics);
 
 // Stores a record computed in registers field by field: an aggregate copy
 // (`records[q] = record`) went through the stack, whose wide loads of narrow

@@ -302,12 +302,15 @@ template <class Real>
   transpose_to_rows(i_columns, i_rows);
   transpose_to_rows(j_columns, j_rows);
   // The pairs in contact are sorted by i, so consecutive lanes often share it
-  // (about 2.7 pairs per i). Adding lane by lane through memory, each such lane
-  // loads the sum the lane before has just stored: a chain of store-to-load
-  // forwards. A run of lanes with the same i instead keeps its sum in a
-  // register, loaded at the run's first lane and stored at every lane: the
-  // same adds in the same order, ((s + a) + b) + c, so the same bits. No j of
-  // the run is its i (j > i), so the j adds between leave that sum alone.
+  // (on shear8k 2.7 pairs in contact per grain). Adding lane by lane
+  // through memory, each such lane loads the sum the lane before has just
+  // stored: a chain of store-to-load forwards. A run of lanes with the same
+  // i slot instead keeps its sum in a register, loaded at the run's first lane
+  // and stored at every lane: the same adds in the same order,
+  // ((s + a) + b) + c, so the same bits. The j adds between leave that sum
+  // alone, since a pair's two slots differ (its particles differ, i < j, and
+  // both slots are its own block's); only padding lanes, whose two slots are
+  // both the sink nobody reads, add differently.
   // Without a branch: a lane that continues a run loads a row of zeros that
   // nothing stores to (so its load waits on no store) and keeps the register.
   // A branch on the run instead was as fast on shear8k but slower tiled
@@ -510,7 +513,7 @@ inline constexpr std::size_t record_lookahead = 192;
 
 // The records `record_lookahead` beyond particle i, as many cache lines as a
 // batch of `width` pairs advances i by: at most 40 bytes of records per pair
-// (the pairs in contact come first, about 2.5 per grain), so 48 bytes per pair.
+// (the pairs in contact come first, about 2.7 per grain), so 48 bytes per pair.
 // i's record is `i_offset` bytes into the records (PairList::first_record).
 template <std::size_t width>
 [[gnu::always_inline]] inline void prefetch_records_ahead(const PairPassArguments& args,

@@ -139,10 +139,10 @@ std::int64_t Simulation::add_particle(const ParticleSpec& spec) {
                                 " is not a rigid group (have " + std::to_string(groups_.size()) +
                                 "); add the group first");
   }
-  if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument("a simulation holds at most " +
-                                std::to_string(std::numeric_limits<std::int32_t>::max()) +
-                                " particles (pairs index them with 32 bits)");
+  if (particles_.size() >= detail::largest_particle_count) {
+    throw std::invalid_argument(
+        "a simulation holds at most " + std::to_string(detail::largest_particle_count) +
+        " particles (the force pass finds their 96-byte records by 32-bit offsets)");
   }
   particles_.append(spec, materials_.material(spec.material).density);
   invalidate();
@@ -287,7 +287,8 @@ void Simulation::rebuild() {
         particles_.group.begin(), particles_.group.end(), [](std::int32_t g) { return g < 0; }));
     detail::build_half_list(particles_, settings_.box, grid, settings_.skin, pairs_,
                             rebuild_scratch_->search);
-    // Gather entries (2k + role) and sum targets are 32-bit.
+    // Gather entries (2k + role) are 32-bit (the pass's 32-bit byte offsets
+    // are checked in add_particle and assign_slices).
     constexpr std::size_t largest_pair_count = (std::size_t{1} << 31) - pair_padding - 1;
     if (pairs_.count > largest_pair_count)
       throw std::runtime_error("the neighbour list holds " + std::to_string(pairs_.count) +

@@ -190,7 +190,6 @@ void Simulation::assign_slices() {
   const auto sink = static_cast<std::uint32_t>(n + slot_particle.size());
   for (std::size_t k = real_pairs; k < padded; ++k)
     pairs_.first_sum[k] = pairs_.second_sum[k] = sink;
-  assign_with_room(pairs_.sums, sink + 1, ParticleSum{});
   // Slots to byte offsets (PairList::first_sum), which 32 bits hold up to 2^26 sums.
   constexpr std::size_t sum_bytes = sizeof(ParticleSum);
   if ((std::size_t{sink} + 1) * sum_bytes > std::numeric_limits<std::uint32_t>::max())
@@ -198,16 +197,14 @@ void Simulation::assign_slices() {
         "pair pass: " + std::to_string(sink + 1) +
         " particle sums and cross slots, more than 32-bit byte offsets reach (" +
         std::to_string(std::numeric_limits<std::uint32_t>::max() / sum_bytes) + ")");
+  assign_with_room(pairs_.sums, sink + 1, ParticleSum{});
   for (std::size_t k = 0; k < padded; ++k) {
     pairs_.first_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
     pairs_.second_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
   }
-  // The pairs' records as byte offsets (PairList::first_record), up to 2^32 / 96 particles.
+  // The pairs' records as byte offsets (PairList::first_record), which
+  // add_particle and restore_state keep within 32 bits (largest_particle_count).
   constexpr std::size_t record_bytes = sizeof(detail::Kinematics);
-  if (n * record_bytes > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error(
-        "pair pass: " + std::to_string(n) + " particles, more than 32-bit byte offsets reach (" +
-        std::to_string(std::numeric_limits<std::uint32_t>::max() / record_bytes) + ")");
   assign_with_room(pairs_.first_record, padded, 0u);
   assign_with_room(pairs_.second_record, padded, 0u);
   for (std::size_t k = 0; k < padded; ++k) {

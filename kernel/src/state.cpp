@@ -1,11 +1,11 @@
 // Saving and restoring the complete state (gouge/state.hpp).
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "gouge/simulation.hpp"
+#include "kinematics.hpp"
 #include "neighbour.hpp"
 
 namespace gouge {
@@ -54,8 +54,10 @@ KernelState Simulation::save_state() const {
 void Simulation::restore_state(const KernelState& state) {
   const std::size_t n = state.particles.size();
   const std::size_t count = state.pair_first.size();
-  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-    throw std::invalid_argument("kernel state: more particles than pairs can index (2^31 - 1)");
+  if (n > detail::largest_particle_count)
+    throw std::invalid_argument("kernel state: " + std::to_string(n) +
+                                " particles, more than a simulation holds (" +
+                                std::to_string(detail::largest_particle_count) + ")");
   for (const auto* array : {&state.pair_second}) {
     if (array->size() != count)
       throw std::invalid_argument("kernel state: pair arrays differ in length");
@@ -73,6 +75,13 @@ void Simulation::restore_state(const KernelState& state) {
         static_cast<std::size_t>(state.pair_second[k]) >= n) {
       throw std::invalid_argument("kernel state: pair " + std::to_string(k) +
                                   " names a particle that does not exist");
+    }
+    // The half list's order, on which the pass's sums rely (pair_pass_impl.hpp).
+    if (state.pair_first[k] >= state.pair_second[k]) {
+      throw std::invalid_argument("kernel state: pair " + std::to_string(k) + " joins particle " +
+                                  std::to_string(state.pair_first[k]) + " to " +
+                                  std::to_string(state.pair_second[k]) +
+                                  "; a pair's first particle must come before its second");
     }
   }
   if (!state.rebuild_due &&

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "sheared_packing.hpp"
 
 namespace gouge::test {
@@ -58,6 +61,25 @@ TEST(State, RejectsAStateOfAnotherSetUp) {
   saved.pair_second.pop_back();
   auto other = sheared_packing(1);
   EXPECT_THROW(other->restore_state(saved), std::invalid_argument);
+}
+
+// A pair whose first particle does not come before its second: the force
+// pass's sums rely on the half list's order (pair_pass_impl.hpp), so a state
+// that breaks it is refused, naming the pair, rather than run.
+TEST(State, RejectsAPairOutOfOrder) {
+  auto original = sheared_packing(1);
+  original->run(10);
+  KernelState saved = original->save_state();
+  ASSERT_FALSE(saved.pair_first.empty());
+  std::swap(saved.pair_first[0], saved.pair_second[0]);
+  auto other = sheared_packing(1);
+  try {
+    other->restore_state(saved);
+    ADD_FAILURE() << "a pair out of order was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("pair 0 joins particle"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

@@ -50,12 +50,14 @@ inline std::int32_t last_particle(std::size_t n) {
 
 struct PairList {
   std::size_t count = 0;  // real pairs; arrays are padded beyond it
-  // Particle indices i < j; 32 bits, which the pair pass streams every step.
+  // Particle indices i < j, 32 bits.
   AlignedVector<std::int32_t> first, second;
   // The same particles as byte offsets into the pair pass's per-particle
-  // records (index × the record's 96 bytes), which the pass reads instead of
-  // `first` and `second`: an index cost two instructions more per record, 32
-  // per batch of eight pairs. Set with the sums' slots (Simulation::assign_slices).
+  // records (index × the record's 96 bytes), which the pass streams every step
+  // instead of `first` and `second`: an index cost two instructions more per
+  // record, 32 per batch of eight pairs. Set with the sums' slots
+  // (Simulation::assign_slices), so valid from then to the next change of the
+  // particles, which always makes a rebuild due before the next pass.
   AlignedVector<std::uint32_t> first_record, second_record;
   AlignedVector<double> shift_x;  // periodic image: x_j − x_i + shift_x is the minimum image, m
   // Coefficients (ContactCoefficients) and the contact distance r_i + r_j.
@@ -99,7 +101,8 @@ struct PairList {
   // Particles, then cross slots, then the sink: scratch of the force pass (after
   // an AVX-512 gather a grain's own sum may hold its cross slots folded in).
   AlignedVector<ParticleSum> sums;
-  // Particle p's cross slots are cross_sums[cross_begin[p] … cross_begin[p+1]),
+  // Particle p's cross slots (slot numbers, not byte offsets) are
+  // cross_sums[cross_begin[p] … cross_begin[p+1]),
   // one per block that adds to it, in slot order (by each block's first pair
   // that does); the gather adds them to the particle's own sum.
   AlignedVector<std::uint32_t> cross_begin, cross_sums;
