@@ -443,6 +443,11 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     else
       gather_forces(from, to);
   };
+  // A block's sums are zeroed just before its pairs. Zeroing them in the gather
+  // instead, where they are in cache, was 2% faster on shear8k and at 4 tiles
+  // but much slower at 16 (split probe, one thread, ns per grain-step: 33.9 ->
+  // 46.6; 36.2 with the sums also prefetched ahead of i): this sweep is what
+  // brings the block's sums back into cache before the pass, which waits on them.
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
