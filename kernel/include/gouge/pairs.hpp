@@ -59,7 +59,11 @@ struct PairList {
   // (Simulation::assign_slices), so valid from then to the next change of the
   // particles, which always makes a rebuild due before the next pass.
   AlignedVector<std::uint32_t> first_record, second_record;
-  AlignedVector<double> shift_x;  // periodic image: x_j − x_i + shift_x is the minimum image, m
+  // Periodic image: x_j − x_i + shift_x is the minimum image, m. One byte per
+  // pair instead (an index into a table of 0, ±L and padding_shift, read by a
+  // permute) was 1% faster at 16 tiles and 2% slower on shear8k (split probe,
+  // one thread, 2026-12-18), so the pass streams the doubles.
+  AlignedVector<double> shift_x;
   // Coefficients (ContactCoefficients) and the contact distance r_i + r_j.
   AlignedVector<double> radius_sum, stiffness, damping, tangential_stiffness_ratio,
       tangential_damping_ratio, friction;
