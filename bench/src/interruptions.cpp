@@ -3,12 +3,12 @@
 // other process: run it on an otherwise idle machine), as gaps in a loop that
 // only reads the clock. Quote it beside the timings: the step benchmarks report
 // wall time per step, and a gap in either thread's slice delays a two-thread
-// step by all of it. On the 2-core machines here (2026-12-18) 2.4-3.4% of each
-// CPU went this way: some 1150 gaps a second of 15-30 µs (a 1 kHz timer tick,
-// lengthened by the host) and some 1000 of 2-4 µs. In a trace of shear8k steps
-// at one thread, the steps such a tick hit (one in five or six) took 25.3 ns
-// per grain-step at the 90th percentile against a median of 21.8, and the
-// mean over steps was 4.6% above the median.
+// step by all of it. On the 2-core machines here (2026-12-18) 2.1-4.0% of each
+// CPU went this way in readings over one afternoon: some 1150 gaps a second of
+// 15-30 µs (a 1 kHz timer tick, lengthened by the host) and some 1000 of
+// 2-4 µs. In a trace of shear8k steps at one thread, the steps such a tick hit
+// (one in five or six) took 25.3 ns per grain-step at the 90th percentile
+// against a median of 21.8, and the mean over steps was 4.6% above the median.
 
 #include <benchmark/benchmark.h>
 
