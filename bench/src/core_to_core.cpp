@@ -25,19 +25,14 @@ using gouge::bench::pin_to;
 // next even one; the partner answers each odd value with the even one after.
 void core_to_core(benchmark::State& state) {
   const int first = static_cast<int>(state.range(0)), second = static_cast<int>(state.range(1));
-  if (!gouge::bench::available(first) || !gouge::bench::available(second)) {
-    state.SkipWithError(("CPUs " + std::to_string(first) + " and " + std::to_string(second) +
-                         " are not both available to this process")
-                            .c_str());
+  if (!gouge::bench::available(second)) {
+    state.SkipWithError(
+        ("CPU " + std::to_string(second) + " is not available to this process").c_str());
     return;
   }
   gouge::bench::SavedAffinity previous;
-  if (!previous.saved()) {
-    state.SkipWithError("could not read this thread's CPUs, to put them back after pinning");
-    return;
-  }
-  if (!pin_to(first)) {
-    state.SkipWithError(("could not pin to CPU " + std::to_string(first)).c_str());
+  if (const std::string failed = gouge::bench::pin_after_saving(previous, first); !failed.empty()) {
+    state.SkipWithError(failed.c_str());
     return;
   }
   constexpr std::int64_t trips = 100000;  // per iteration
@@ -68,7 +63,7 @@ void core_to_core(benchmark::State& state) {
   line.store(-1, std::memory_order_release);
   partner.join();
   if (!previous.restore()) {
-    state.SkipWithError("could not put this thread's CPUs back after pinning");
+    state.SkipWithError(gouge::bench::restore_failed);
     return;
   }
   if (!partner_pinned) {

@@ -26,18 +26,9 @@ namespace {
 // counted, so the loss is a lower bound.
 void interruptions(benchmark::State& state) {
   const int cpu = static_cast<int>(state.range(0));
-  if (!gouge::bench::available(cpu)) {
-    state.SkipWithError(
-        ("CPU " + std::to_string(cpu) + " is not available to this process").c_str());
-    return;
-  }
   gouge::bench::SavedAffinity previous;
-  if (!previous.saved()) {
-    state.SkipWithError("could not read this thread's CPUs, to put them back after pinning");
-    return;
-  }
-  if (!gouge::bench::pin_to(cpu)) {
-    state.SkipWithError(("could not pin to CPU " + std::to_string(cpu)).c_str());
+  if (const std::string failed = gouge::bench::pin_after_saving(previous, cpu); !failed.empty()) {
+    state.SkipWithError(failed.c_str());
     return;
   }
   using clock = std::chrono::steady_clock;
@@ -62,7 +53,7 @@ void interruptions(benchmark::State& state) {
     spun += last - start;
   }
   if (!previous.restore()) {
-    state.SkipWithError("could not put this thread's CPUs back after pinning");
+    state.SkipWithError(gouge::bench::restore_failed);
     return;
   }
   const double seconds = std::chrono::duration<double>(spun).count();

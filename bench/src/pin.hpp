@@ -4,6 +4,8 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <string>
+
 namespace gouge::bench {
 
 // Whether this process may run on `cpu`.
@@ -45,5 +47,15 @@ class SavedAffinity {
   bool saved_ = false;
   bool restored_ = false;
 };
+
+// Pins the calling thread to `cpu`, once `saved` holds the CPUs to put back:
+// empty if it did, else what went wrong (for State::SkipWithError).
+inline std::string pin_after_saving(const SavedAffinity& saved, int cpu) {
+  if (!available(cpu)) return "CPU " + std::to_string(cpu) + " is not available to this process";
+  if (!saved.saved()) return "could not read this thread's CPUs, to put them back after pinning";
+  if (!pin_to(cpu)) return "could not pin to CPU " + std::to_string(cpu);
+  return {};
+}
+inline constexpr const char* restore_failed = "could not put this thread's CPUs back after pinning";
 
 }  // namespace gouge::bench

@@ -318,8 +318,9 @@ template <class Real>
   // adds with slot indices to a branch and to this, both with byte offsets:
   // shear8k_step 25.23 -> 24.22 and 24.19 ns per grain-step; scaling 4 tiles
   // 28.23 -> 29.92 and 26.67; 16 tiles 35.22 -> 37.35 and 35.00): it
-  // mispredicts, and the more the pass waits on memory, the dearer that is. The optimiser is kept
-  // from turning the select back into a branch by hiding the mask from it.
+  // mispredicts, and the more the pass waits on memory, the dearer that is.
+  // The optimiser is kept from turning the select back into a branch by
+  // hiding the mask from it.
   alignas(64) static constexpr double zero_row[8] = {};
   __m512d running = _mm512_setzero_pd();
   for (int lane = 0; lane < 8; ++lane) {

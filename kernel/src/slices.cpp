@@ -198,20 +198,19 @@ void Simulation::assign_slices() {
         " particle sums and cross slots, more than 32-bit byte offsets reach (" +
         std::to_string(std::numeric_limits<std::uint32_t>::max() / sum_bytes) + ")");
   assign_with_room(pairs_.sums, sink + 1, ParticleSum{});
-  for (std::size_t k = 0; k < padded; ++k) {
-    pairs_.first_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
-    pairs_.second_sum[k] *= static_cast<std::uint32_t>(sum_bytes);
-  }
-  // The pairs' records as byte offsets (PairList::first_record), which
+  // And the pairs' records as byte offsets too (PairList::first_record), which
   // add_particle and restore_state keep within 32 bits (largest_particle_count).
   constexpr std::size_t record_bytes = sizeof(detail::Kinematics);
+  const auto offset = [](std::size_t index, std::size_t bytes) {
+    return static_cast<std::uint32_t>(index * bytes);
+  };
   assign_with_room(pairs_.first_record, padded, 0u);
   assign_with_room(pairs_.second_record, padded, 0u);
   for (std::size_t k = 0; k < padded; ++k) {
-    pairs_.first_record[k] =
-        static_cast<std::uint32_t>(static_cast<std::size_t>(pairs_.first[k]) * record_bytes);
-    pairs_.second_record[k] =
-        static_cast<std::uint32_t>(static_cast<std::size_t>(pairs_.second[k]) * record_bytes);
+    pairs_.first_sum[k] = offset(pairs_.first_sum[k], sum_bytes);
+    pairs_.second_sum[k] = offset(pairs_.second_sum[k], sum_bytes);
+    pairs_.first_record[k] = offset(static_cast<std::size_t>(pairs_.first[k]), record_bytes);
+    pairs_.second_record[k] = offset(static_cast<std::size_t>(pairs_.second[k]), record_bytes);
   }
   // Each particle's cross slots, in slot (so pair) order.
   pairs_.cross_begin.assign(n + 1, 0);
