@@ -58,8 +58,9 @@ double gather_ahead_scalar(const GatherArguments& a, std::size_t begin, std::siz
     double force[3], torque[3];
     sum_of(a.sums, a.cross_begin, a.cross_sums, q, force, torque);
     // This pass's record: x(t + dt) and the half-step velocities. Once q is
-    // gathered no pair reads its record again this pass (it is not late), so
-    // the next step's first half can take its place.
+    // gathered no pair reads its record again this pass (q is gathered only
+    // once every block that adds to it, so reads it, is done), so the next
+    // step's first half can take its place.
     const Kinematics& record = a.records[q];
     const double x = record.position_x, y = record.position_y, z = record.position_z;
     const double radius = record.radius;

@@ -85,7 +85,7 @@ void Simulation::integrate_first_half() {
     drift_members(slice.member_begin, slice.member_end, slice_largest);
     slice_largest_[index] = slice_largest;
   });
-  // Ahead, the late grains' largest move (gathered after the pass, on one thread).
+  // Ahead, the largest move of the late grains the last slice gathered for others.
   double largest = grains_done ? late_largest_ : 0.0;
   for (double value : slice_largest_)
     largest = std::max(largest, value);

@@ -47,13 +47,15 @@ void gather_all_but(std::size_t begin, std::size_t end, const std::vector<std::u
   gather(begin, end);
 }
 
-// Calls gather(from, to) for each run of consecutive indices in `indices`
-// (sorted), so that whole groups of eight go through the SIMD gather.
+// Calls gather(from, to) for each run of consecutive indices in
+// indices[first, last) (sorted), so that whole groups of eight go through the
+// SIMD gather.
 template <class Gather>
-void for_each_run(const std::vector<std::uint32_t>& indices, Gather gather) {
-  for (std::size_t e = 0; e < indices.size();) {
+void for_each_run(const std::vector<std::uint32_t>& indices, std::size_t first, std::size_t last,
+                  Gather&& gather) {
+  for (std::size_t e = first; e < last;) {
     std::size_t end = e + 1;
-    while (end < indices.size() && indices[end] == indices[end - 1] + 1)
+    while (end < last && indices[end] == indices[end - 1] + 1)
       ++end;
     gather(std::size_t{indices[e]}, std::size_t{indices[end - 1]} + 1);
     e = end;
@@ -451,9 +453,23 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
+  // A run of late particles (late_gather.hpp).
+  const auto gather_late = [&](const detail::LateRun& run, double& largest) {
+    if (run.members)
+      for_each_run(late_members_, run.first, run.last,
+                   [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
+    else
+      for_each_run(late_grains_, run.first, run.last,
+                   [&](std::size_t from, std::size_t to) { gather_grains(from, to, largest); });
+  };
+  detail::LateGather& late = arena_->late;
+  const std::uint64_t pass_number = late.start_pass();
+  const std::size_t slice_count = slices_.size();
+  late_largest_ = 0.0;
   // Each block: its pairs, each wall's force on its grains, then, while their
   // sums are still in cache, the gather of its grains but the late ones
-  // (those another thread's block, or a later one, adds to).
+  // (those another thread's block, or a later one, adds to), which follow
+  // once their writers are done.
   for_each_slice([&](std::size_t index) {
     const auto slice_start = std::chrono::steady_clock::now();
     const Slice& slice = slices_[index];
@@ -471,6 +487,7 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                           candidates.block_real_end[b]);
       }
       block_energy_[b] = flow;
+      late.block_done(b, pass_number);
       // The block's grains but its late ones.
       const auto gather_start = std::chrono::steady_clock::now();
       gather_all_but(
@@ -485,20 +502,27 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     gather_all_but(slice.member_begin, slice.member_end, late_members_, late_member_begin_[index],
                    late_member_begin_[index + 1],
                    [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
+    // Its late particles whose writers are done, then, if it is the last
+    // slice to leave, everybody's left over (late_gather.hpp; on shear8k at
+    // two threads 260 grains and 46 plate spheres near the other thread's
+    // blocks). All of them gathered by one thread after the join instead, the
+    // other thread waited, and its records came from this one's cache the
+    // next step (split probe, two threads, per-step medians of 8 runs
+    // alternating: 14.64 -> 14.26 ns per grain-step).
+    for (std::size_t r = late.run_begin[index]; r < late.run_begin[index + 1]; ++r) {
+      if (!late.ready(late.runs[r], pass_number)) continue;
+      late.take(r, pass_number);
+      gather_late(late.runs[r], largest_move);
+    }
+    if (late.leave_is_last(slice_count)) {
+      for (std::size_t r = 0; r < late.runs.size(); ++r)
+        if (!late.taken(r, pass_number)) gather_late(late.runs[r], late_largest_);
+    }
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
     slice_seconds_[index] += seconds_since(slice_start);  // for the thread balance
   });
   const auto rest_start = std::chrono::steady_clock::now();
-  // The rest, once every block is done: the late grains and members, on this
-  // thread alone, in runs (whole groups of eight, assign_slices). It is little
-  // work (on shear8k at two threads 252 grains and 46 plate spheres near the
-  // other thread's blocks), and shared out it took longer than alone, the other
-  // thread's share of sums coming from this one's cache.
-  late_largest_ = 0.0;
-  for_each_run(late_grains_,
-               [&](std::size_t from, std::size_t to) { gather_grains(from, to, late_largest_); });
-  for_each_run(late_members_, [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
   // The energy budget's running totals take the step's flows block by block,
   // in block order, whoever computed them (EnergyFlow, gouge/energy_flow.hpp).
   if (advance && settings_.track_energy) {

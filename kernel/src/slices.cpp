@@ -236,6 +236,12 @@ void Simulation::assign_slices() {
   // lists; cut_slices sizes its marks).
   late_grains_.reserve(n);
   late_members_.reserve(n);
+  // At most a run per block and one per slice, each with at most every block as a writer.
+  detail::LateGather& late = arena_->late;
+  const auto threads = static_cast<std::size_t>(threads_);
+  late.resize(count, count + threads);
+  late.runs.reserve(count + threads);
+  late.writers.reserve((count + threads) * count);
   cut_slices();
   assign_wall_candidates();
 }
@@ -329,6 +335,37 @@ void Simulation::cut_slices() {
     for (std::size_t q = slice.member_begin; q < slice.member_end; ++q)
       if (late[q]) late_members_.push_back(static_cast<std::uint32_t>(q));
     late_member_begin_[t + 1] = late_members_.size();
+  }
+
+  // The runs each slice gathers itself once their writers are done
+  // (late_gather.hpp): each block's late grains, and the slice's late members.
+  detail::LateGather& gather = arena_->late;
+  gather.runs.clear();
+  gather.writers.clear();
+  gather.run_begin.assign(threads + 1, 0);
+  const auto add_run = [&](const std::vector<std::uint32_t>& particles, std::size_t first,
+                           std::size_t last, bool members, const Slice& slice) {
+    if (first == last) return;
+    const auto writers_begin = static_cast<std::ptrdiff_t>(gather.writers.size());
+    for (std::size_t e = first; e < last; ++e) {
+      const std::size_t q = particles[e];
+      for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
+        const std::uint32_t writer = slot_block[pairs_.cross_sums[m] - n];
+        if ((writer < slice.block_begin || writer >= slice.block_end) &&
+            std::find(gather.writers.begin() + writers_begin, gather.writers.end(), writer) ==
+                gather.writers.end())
+          gather.writers.push_back(writer);
+      }
+    }
+    gather.runs.push_back(
+        {first, last, members, static_cast<std::size_t>(writers_begin), gather.writers.size()});
+  };
+  for (std::size_t t = 0; t < threads; ++t) {
+    const Slice& slice = slices_[t];
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
+      add_run(late_grains_, late_begin_[b], late_begin_[b + 1], false, slice);
+    add_run(late_members_, late_member_begin_[t], late_member_begin_[t + 1], true, slice);
+    gather.run_begin[t + 1] = gather.runs.size();
   }
 }
 

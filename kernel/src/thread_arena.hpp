@@ -25,6 +25,7 @@
 #include <tbb/task_arena.h>
 
 #include "gouge/simulation.hpp"
+#include "late_gather.hpp"
 #include "thread_balance.hpp"
 
 namespace gouge {
@@ -34,6 +35,8 @@ struct Simulation::ThreadArena {
   tbb::task_arena arena;
   // Which thread computes how many blocks, by measurement (Simulation::balance_slices).
   detail::ThreadBalance balance;
+  // Who gathers the late particles inside the force pass (late_gather.hpp).
+  detail::LateGather late;
 };
 
 template <class Body>

@@ -19,6 +19,8 @@
 #include <sstream>
 #include <string>
 
+#include <tbb/global_control.h>
+
 #include "physics.hpp"
 #include "shear8k.hpp"
 #include "sheared_packing.hpp"
@@ -48,8 +50,8 @@ TEST(Threads, OneAndTwoThreadsBitwiseEqualOnShearedPacking) {
 }
 
 // Three threads as well: their runs of blocks (8 blocks, so 2, 3 and 3) cut
-// the packing elsewhere, so other grains are gathered after the force pass
-// rather than inside it (Simulation::late_grains_).
+// the packing elsewhere, so other grains are late (Simulation::late_grains_),
+// gathered once the blocks that add to them are done.
 TEST(Threads, OneTwoAndThreeThreadsBitwiseEqualOnShear8k) {
   bench::Shear8kOptions options;
   options.threads = 1;
@@ -66,6 +68,28 @@ TEST(Threads, OneTwoAndThreeThreadsBitwiseEqualOnShear8k) {
   EXPECT_GT(one->contact_count(), 20000);
   expect_bitwise_equal(*one, *two);
   expect_bitwise_equal(*one, *three);
+}
+
+// Two slices on one thread (TBB allowed a single thread): whichever slice runs
+// first finds its late particles' writers in the other slice not done and
+// leaves them, and the second, the last to leave, gathers them
+// (kernel/src/late_gather.hpp). Forgetting them, or gathering them before
+// their sums are complete, would change the forces of the grains at the
+// slices' faces.
+TEST(Threads, LateParticlesLeftToTheLastSliceGiveTheSameBits) {
+  bench::Shear8kOptions options;
+  options.threads = 1;
+  auto one = bench::make_shear8k(options);
+  std::unique_ptr<Simulation> serial_two;
+  {
+    tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    options.threads = 2;
+    serial_two = bench::make_shear8k(options);
+    ASSERT_EQ(serial_two->threads(), 2);
+    serial_two->run(200);
+  }
+  one->run(200);
+  expect_bitwise_equal(*one, *serial_two);
 }
 
 }  // namespace

@@ -296,7 +296,7 @@ class Simulation {
   // an older one (store_current_). Anything that may change the grains, the time step or the
   // slices clears it, and the next step integrates from the store (the same bits).
   bool grains_ahead_ = false;
-  double late_largest_ = 0.0;  // m², ahead: of the late grains
+  double late_largest_ = 0.0;  // m², ahead: of the late grains the last slice gathered
   bool rebuild_due_ = true;
   bool pair_results_current_ = false;
   bool forces_due_ = true;
@@ -321,8 +321,10 @@ class Simulation {
     std::size_t block_begin = 0, block_end = 0;  // a slice's blocks (a block: itself)
   };
   // The free grains that a block of another thread's run, or a later block of
-  // their own thread's, adds to: gathered after the whole force pass, every
-  // other grain inside it right after its block (Simulation::forces_and_gather).
+  // their own thread's, adds to: gathered inside the force pass once those
+  // blocks are done, by their own thread or the last to finish
+  // (kernel/src/late_gather.hpp), every other grain right after its block
+  // (Simulation::forces_and_gather).
   // With them, every grain of their aligned groups of eight, whose array entries
   // share cache lines (assign_slices).
   // Block b's, in index order: late_grains_[late_begin_[b], late_begin_[b + 1]).
