@@ -59,6 +59,15 @@ void Simulation::integrate_first_half() {
   // their largest move in slice_largest_) and its own plate spheres: on one
   // thread, the plate spheres took longer, their data in the other core's cache
   // (shear8k at two threads, medians of 6: 30.6 against 28.9 ns per grain-step).
+  // Measured and not kept (2026-12-18): leaving the plate spheres' drift to
+  // the force pass's fork, each thread drifting its own before its pairs and
+  // this thread the ones other threads' pairs read (the late members), with
+  // a bound on their move deciding whether that may wait, so as to save this
+  // fork: split probe, two threads, 14.67 -> 14.56 and 15.11 -> 15.15 ns per
+  // grain-step (8 and 5 runs alternating). At two threads the drift's record
+  // stores are what is dear, not the fork: this fork took 8 µs a step against
+  // 3 at one thread, the main thread's drift 6.4 µs of it, 1.1 without the
+  // record stores.
   const bool grains_done = grains_ahead_;
   for_each_slice([&](std::size_t index) {
     const Slice& slice = slices_[index];

@@ -174,7 +174,11 @@ void build_half_list(const ParticleStore& particles, const Box& box, const CellG
   // in loops of two or three members whose ends the branch predictor could
   // not learn, the search took 1.24-1.39 times as long on shear8k (one
   // thread; medians of two runs of 5 and 6 alternating probes, each the mean
-  // of 40 rebuilds; the same pairs in the same order).
+  // of 40 rebuilds; the same pairs in the same order). Measured and not kept
+  // (one thread, medians of 30 rebuilds): the candidates' positions copied
+  // into the list beside their indices, 1.50 -> 1.89 ms a search; the test
+  // below in AVX-512 lanes with gathered positions and compressed stores,
+  // 1.52 -> 1.25 ms, 0.3% of a shear8k step at one rebuild in 450 steps.
   const auto list_candidates = [&](std::size_t floor, SearchScratch::ChunkPairs& mine) {
     std::vector<std::uint32_t>& candidates = mine.candidates;
     candidates.clear();

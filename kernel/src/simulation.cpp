@@ -450,6 +450,10 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   // but much slower at 16 (split probe, one thread, ns per grain-step: 33.9 ->
   // 46.6; 36.2 with the sums also prefetched ahead of i): this sweep is what
   // brings the block's sums back into cache before the pass, which waits on them.
+  // The sweep itself costs 0.53, 0.64 and 1.26 ns per grain-step at 1, 4 and
+  // 16 tiles (one thread, 2026-12-18); doing without it would need each
+  // pair's first add to a slot to start from zero, and a third of the
+  // batches the pass skips hold such a first add.
   const auto zero = [&](std::size_t begin, std::size_t end) {
     std::fill(sums + begin, sums + end, ParticleSum{});
   };
