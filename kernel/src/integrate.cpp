@@ -94,7 +94,7 @@ void Simulation::integrate_first_half() {
     drift_members(slice.member_begin, slice.member_end, slice_largest);
     slice_largest_[index] = slice_largest;
   });
-  // Ahead, the largest move of the late grains the last slice gathered for others.
+  // Ahead, the largest move of the late grains left to the last slice to finish.
   double largest = grains_done ? late_largest_ : 0.0;
   for (double value : slice_largest_)
     largest = std::max(largest, value);

@@ -4,12 +4,13 @@
 //
 // A late particle may be gathered once every block that adds to it is done:
 // those blocks are also all that read its record, so nothing reads what its
-// gather writes. Each thread, after its own blocks, gathers those runs of its
-// own late particles whose writers in other threads' slices have finished
-// (each block marks itself done with the pass's number, a release store). The
-// thread that finishes last (a counter every slice adds to on leaving) gathers
-// the runs nobody took. Nobody waits: a slice run by a thread after another
-// slice on the same thread finds what it needs done or leaves it.
+// gather writes. Each slice, after its own blocks, gathers those runs of its
+// own late particles whose writers in other slices have finished (each block
+// marks itself done with the pass's number, a release store). The slice that
+// leaves last (a counter every slice adds to on leaving) gathers the runs
+// nobody took. Nobody waits: a slice that a thread runs after another one
+// finds what it needs done or leaves it, so any number of threads, one
+// included, runs any number of slices.
 //
 // Who gathers a particle never changes what is written: its sums are complete
 // and added in their fixed order either way (slices.cpp), and the largest
@@ -27,6 +28,7 @@ namespace gouge::detail {
 // A run of late particles of one slice: late_grains_ (or late_members_)
 // [first, last), gathered together, ready once the blocks
 // LateGather::writers[writers_begin, writers_end) of other slices are done.
+// No run ends inside an aligned group of eight (slices.cpp).
 struct LateRun {
   std::size_t first = 0, last = 0;
   bool members = false;
@@ -40,8 +42,9 @@ class LateGather {
   std::vector<std::size_t> run_begin;
   std::vector<std::uint32_t> writers;  // block indices
 
-  // Room for `blocks` blocks and `run_count` runs; their marks start unset. Called
-  // at rebuilds only, so that a recut allocates nothing.
+  // Room for `blocks` blocks and `run_count` runs. Marks kept from before
+  // hold older pass numbers, which never match. Called at rebuilds only, so
+  // that a recut allocates nothing.
   void resize(std::size_t blocks, std::size_t run_count) {
     if (blocks > block_capacity_) {
       block_done_ = std::make_unique<std::atomic<std::uint64_t>[]>(blocks);

@@ -508,8 +508,8 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
                    [&](std::size_t from, std::size_t to) { gather_forces(from, to); });
     // Its late particles whose writers are done, then, if it is the last
     // slice to leave, everybody's left over (late_gather.hpp; on shear8k at
-    // two threads 260 grains and 46 plate spheres near the other thread's
-    // blocks). All of them gathered by one thread after the join instead, the
+    // two threads, 2026-12-18, 260 grains and 46 plate spheres near the other
+    // thread's blocks). All of them gathered by one thread after the join instead, the
     // other thread waited, and its records came from this one's cache the
     // next step (split probe, two threads, per-step medians of 8 runs
     // alternating: 14.64 -> 14.26 ns per grain-step).
@@ -518,15 +518,17 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
       late.take(r, pass_number);
       gather_late(late.runs[r], largest_move);
     }
+    // Others' leftovers count as gathering but not towards the thread
+    // balance, which would otherwise take this slice for a slow one.
+    const auto leftover_start = std::chrono::steady_clock::now();
     if (late.leave_is_last(slice_count)) {
       for (std::size_t r = 0; r < late.runs.size(); ++r)
         if (!late.taken(r, pass_number)) gather_late(late.runs[r], late_largest_);
     }
     slice_gather_seconds_[index] = gather_seconds + seconds_since(gather_start);
     slice_largest_[index] = largest_move;
-    slice_seconds_[index] += seconds_since(slice_start);  // for the thread balance
+    slice_seconds_[index] += std::chrono::duration<double>(leftover_start - slice_start).count();
   });
-  const auto rest_start = std::chrono::steady_clock::now();
   // The energy budget's running totals take the step's flows block by block,
   // in block order, whoever computed them (EnergyFlow, gouge/energy_flow.hpp).
   if (advance && settings_.track_energy) {
@@ -541,9 +543,8 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
   double gather_in_pass = 0.0;
   for (double seconds : slice_gather_seconds_)
     gather_in_pass = std::max(gather_in_pass, seconds);
-  const double rest = seconds_since(rest_start);
-  times_.force += seconds_since(start) - rest - gather_in_pass;
-  times_.gather += rest + gather_in_pass;
+  times_.force += seconds_since(start) - gather_in_pass;
+  times_.gather += gather_in_pass;
   if (advance) balance_slices();
 }
 

@@ -242,6 +242,7 @@ void Simulation::assign_slices() {
   late.resize(count, count + threads);
   late.runs.reserve(count + threads);
   late.writers.reserve((count + threads) * count);
+  late_run_slice_.reserve(count + threads);
   cut_slices();
   assign_wall_candidates();
 }
@@ -343,29 +344,66 @@ void Simulation::cut_slices() {
   gather.runs.clear();
   gather.writers.clear();
   gather.run_begin.assign(threads + 1, 0);
-  const auto add_run = [&](const std::vector<std::uint32_t>& particles, std::size_t first,
-                           std::size_t last, bool members, const Slice& slice) {
-    if (first == last) return;
-    const auto writers_begin = static_cast<std::ptrdiff_t>(gather.writers.size());
-    for (std::size_t e = first; e < last; ++e) {
-      const std::size_t q = particles[e];
-      for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m) {
-        const std::uint32_t writer = slot_block[pairs_.cross_sums[m] - n];
-        if ((writer < slice.block_begin || writer >= slice.block_end) &&
-            std::find(gather.writers.begin() + writers_begin, gather.writers.end(), writer) ==
-                gather.writers.end())
-          gather.writers.push_back(writer);
-      }
-    }
-    gather.runs.push_back(
-        {first, last, members, static_cast<std::size_t>(writers_begin), gather.writers.size()});
-  };
+  std::vector<std::size_t>& run_slice = late_run_slice_;
+  run_slice.clear();
   for (std::size_t t = 0; t < threads; ++t) {
     const Slice& slice = slices_[t];
-    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
-      add_run(late_grains_, late_begin_[b], late_begin_[b + 1], false, slice);
-    add_run(late_members_, late_member_begin_[t], late_member_begin_[t + 1], true, slice);
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
+      gather.runs.push_back({late_begin_[b], late_begin_[b + 1], false, 0, 0});
+      run_slice.push_back(t);
+    }
+    gather.runs.push_back({late_member_begin_[t], late_member_begin_[t + 1], true, 0, 0});
+    run_slice.push_back(t);
     gather.run_begin[t + 1] = gather.runs.size();
+  }
+  // No run ends inside an aligned group of eight (whose array entries share
+  // cache lines, above), so that one thread writes the group's lines: the
+  // part before the cut joins the next run of the kind, even if that is
+  // another slice's, and the part's own block then counts among its writers.
+  // (Runs of a kind tile their list in order, so the runs between a run and
+  // the one before it that still holds particles are empty.)
+  for (std::size_t r = 0; r < gather.runs.size(); ++r) {
+    detail::LateRun& run = gather.runs[r];
+    if (run.first == run.last) continue;
+    const std::vector<std::uint32_t>& particles = run.members ? late_members_ : late_grains_;
+    const std::size_t group = particles[run.first] / late_group;
+    for (std::size_t b = r; b-- > 0;) {
+      detail::LateRun& before = gather.runs[b];
+      if (before.members != run.members || before.first == before.last) continue;
+      while (before.last > before.first && particles[before.last - 1] / late_group == group) {
+        --before.last;
+        --run.first;
+      }
+      if (before.first != before.last) break;
+    }
+  }
+  // Each run's writers in other slices: the blocks whose cross slots the
+  // run's particles have, and the particles' own blocks.
+  const auto own_block = [&](std::size_t q) {
+    for (std::size_t b = 0; b < blocks_.size(); ++b)
+      if ((q >= blocks_[b].free_begin && q < blocks_[b].free_end) ||
+          (q >= blocks_[b].member_begin && q < blocks_[b].member_end))
+        return static_cast<std::uint32_t>(b);
+    return static_cast<std::uint32_t>(blocks_.size());  // none: never outside any slice
+  };
+  for (std::size_t r = 0; r < gather.runs.size(); ++r) {
+    detail::LateRun& run = gather.runs[r];
+    const Slice& slice = slices_[run_slice[r]];
+    const std::vector<std::uint32_t>& particles = run.members ? late_members_ : late_grains_;
+    run.writers_begin = gather.writers.size();
+    const auto add_writer = [&](std::uint32_t writer) {
+      if (writer < blocks_.size() && (writer < slice.block_begin || writer >= slice.block_end) &&
+          std::find(gather.writers.begin() + static_cast<std::ptrdiff_t>(run.writers_begin),
+                    gather.writers.end(), writer) == gather.writers.end())
+        gather.writers.push_back(writer);
+    };
+    for (std::size_t e = run.first; e < run.last; ++e) {
+      const std::size_t q = particles[e];
+      add_writer(own_block(q));
+      for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m)
+        add_writer(slot_block[pairs_.cross_sums[m] - n]);
+    }
+    run.writers_end = gather.writers.size();
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include <tbb/global_control.h>
 
+#include "late_gather.hpp"
 #include "physics.hpp"
 #include "shear8k.hpp"
 #include "sheared_packing.hpp"
@@ -70,12 +71,14 @@ TEST(Threads, OneTwoAndThreeThreadsBitwiseEqualOnShear8k) {
   expect_bitwise_equal(*one, *three);
 }
 
-// Two slices on one thread (TBB allowed a single thread): whichever slice runs
-// first finds its late particles' writers in the other slice not done and
-// leaves them, and the second, the last to leave, gathers them
-// (kernel/src/late_gather.hpp). Forgetting them, or gathering them before
-// their sums are complete, would change the forces of the grains at the
-// slices' faces.
+// Two slices on one thread (TBB allowed a single thread): the slice that
+// runs first finds the writers of its late plate spheres, blocks of the other
+// slice, not done and leaves them, and the second, the last to leave,
+// gathers them (kernel/src/late_gather.hpp). Forgetting them, or gathering
+// them before their sums are complete, would change the forces on the plates.
+// (Slices run in order here, so the late grains, whose writers are all in
+// earlier slices, are gathered by their own slice; the protocol's other
+// orders are LateGather's test below.)
 TEST(Threads, LateParticlesLeftToTheLastSliceGiveTheSameBits) {
   bench::Shear8kOptions options;
   options.threads = 1;
@@ -90,6 +93,39 @@ TEST(Threads, LateParticlesLeftToTheLastSliceGiveTheSameBits) {
   }
   one->run(200);
   expect_bitwise_equal(*one, *serial_two);
+}
+
+// The protocol itself, with slices in both orders: a run is ready only once
+// every writer has marked itself done in this pass, the last slice to leave
+// is told so, and a mark or a take of an earlier pass never counts.
+TEST(LateGather, RunsWaitForTheirWritersAndTheLastSliceTakesTheRest) {
+  detail::LateGather late;
+  late.resize(4, 2);
+  // Slice 0 owns blocks 0, 1 and run 0, written by block 2; slice 1 owns
+  // blocks 2, 3 and run 1, written by blocks 0 and 1.
+  late.writers = {2, 0, 1};
+  late.runs = {{0, 1, false, 0, 1}, {1, 2, false, 1, 3}};
+  for (const bool second_first : {true, false}) {
+    const std::uint64_t pass = late.start_pass();
+    EXPECT_FALSE(late.ready(late.runs[0], pass));  // marks of the last pass do not count
+    EXPECT_FALSE(late.ready(late.runs[1], pass));
+    const std::size_t first = second_first ? 1 : 0, second = 1 - first;
+    // The first slice: its blocks, then its run, not ready, so left.
+    late.block_done(2 * first, pass);
+    late.block_done(2 * first + 1, pass);
+    EXPECT_FALSE(late.ready(late.runs[first], pass));
+    EXPECT_FALSE(late.leave_is_last(2));
+    // The second: its run is ready and taken; it leaves last and finds the
+    // first slice's run untaken, and ready by now.
+    late.block_done(2 * second, pass);
+    late.block_done(2 * second + 1, pass);
+    ASSERT_TRUE(late.ready(late.runs[second], pass));
+    late.take(second, pass);
+    EXPECT_TRUE(late.leave_is_last(2));
+    EXPECT_TRUE(late.taken(second, pass));
+    EXPECT_FALSE(late.taken(first, pass));
+    EXPECT_TRUE(late.ready(late.runs[first], pass));
+  }
 }
 
 }  // namespace

@@ -296,7 +296,7 @@ class Simulation {
   // an older one (store_current_). Anything that may change the grains, the time step or the
   // slices clears it, and the next step integrates from the store (the same bits).
   bool grains_ahead_ = false;
-  double late_largest_ = 0.0;  // m², ahead: of the late grains the last slice gathered
+  double late_largest_ = 0.0;  // m², ahead: of the late grains left to the last slice
   bool rebuild_due_ = true;
   bool pair_results_current_ = false;
   bool forces_due_ = true;
@@ -346,6 +346,7 @@ class Simulation {
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   std::vector<char> late_scratch_;               // cut_slices: which particles are late
+  std::vector<std::size_t> late_run_slice_;      // cut_slices: the slice of each late run
   // The energy budget's running totals (gouge/energy_flow.hpp). Each advancing
   // step adds its flows here block by block (block_energy_); what a pair or
   // particle still holds in its own arrays (files written before the totals,
