@@ -322,7 +322,7 @@ class Simulation {
   };
   // The free grains that a block of another thread's run, or a later block of
   // their own thread's, adds to: gathered inside the force pass once those
-  // blocks are done, by their own thread or the last to finish
+  // blocks are done, by their own slice or the last to finish
   // (kernel/src/late_gather.hpp), every other grain right after its block
   // (Simulation::forces_and_gather).
   // With them, every grain of their aligned groups of eight, whose array entries
