@@ -55,8 +55,6 @@ class LateGather {
       run_capacity_ = run_count;
     }
   }
-  std::size_t block_capacity() const { return block_capacity_; }
-  std::size_t run_capacity() const { return run_capacity_; }
 
   // Before the fork: a new pass, no slice finished yet. Returns its number.
   std::uint64_t start_pass() {

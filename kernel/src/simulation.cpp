@@ -509,10 +509,10 @@ void Simulation::forces_and_gather(bool advance, PairResults results) {
     // Its late particles whose writers are done, then, if it is the last
     // slice to leave, everybody's left over (late_gather.hpp; on shear8k at
     // two threads, 2026-12-18, 260 grains and 46 plate spheres near the other
-    // thread's blocks). All of them gathered by one thread after the join instead, the
-    // other thread waited, and its records came from this one's cache the
-    // next step (split probe, two threads, per-step medians of 8 runs
-    // alternating: 14.64 -> 14.26 ns per grain-step).
+    // thread's blocks). All of them gathered by one thread after the join
+    // instead, the other thread waited, and its records came from this one's
+    // cache the next step (split probe, two threads, per-step medians of 8
+    // runs alternating: 14.64 -> 14.26 ns per grain-step).
     for (std::size_t r = late.run_begin[index]; r < late.run_begin[index + 1]; ++r) {
       if (!late.ready(late.runs[r], pass_number)) continue;
       late.take(r, pass_number);

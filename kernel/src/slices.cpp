@@ -242,7 +242,6 @@ void Simulation::assign_slices() {
   late.resize(count, count + threads);
   late.runs.reserve(count + threads);
   late.writers.reserve((count + threads) * count);
-  late_run_slice_.reserve(count + threads);
   cut_slices();
   assign_wall_candidates();
 }
@@ -344,16 +343,11 @@ void Simulation::cut_slices() {
   gather.runs.clear();
   gather.writers.clear();
   gather.run_begin.assign(threads + 1, 0);
-  std::vector<std::size_t>& run_slice = late_run_slice_;
-  run_slice.clear();
   for (std::size_t t = 0; t < threads; ++t) {
     const Slice& slice = slices_[t];
-    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b) {
+    for (std::size_t b = slice.block_begin; b < slice.block_end; ++b)
       gather.runs.push_back({late_begin_[b], late_begin_[b + 1], false, 0, 0});
-      run_slice.push_back(t);
-    }
     gather.runs.push_back({late_member_begin_[t], late_member_begin_[t + 1], true, 0, 0});
-    run_slice.push_back(t);
     gather.run_begin[t + 1] = gather.runs.size();
   }
   // No run ends inside an aligned group of eight (whose array entries share
@@ -386,24 +380,26 @@ void Simulation::cut_slices() {
         return static_cast<std::uint32_t>(b);
     return static_cast<std::uint32_t>(blocks_.size());  // none: never outside any slice
   };
-  for (std::size_t r = 0; r < gather.runs.size(); ++r) {
-    detail::LateRun& run = gather.runs[r];
-    const Slice& slice = slices_[run_slice[r]];
-    const std::vector<std::uint32_t>& particles = run.members ? late_members_ : late_grains_;
-    run.writers_begin = gather.writers.size();
-    const auto add_writer = [&](std::uint32_t writer) {
-      if (writer < blocks_.size() && (writer < slice.block_begin || writer >= slice.block_end) &&
-          std::find(gather.writers.begin() + static_cast<std::ptrdiff_t>(run.writers_begin),
-                    gather.writers.end(), writer) == gather.writers.end())
-        gather.writers.push_back(writer);
-    };
-    for (std::size_t e = run.first; e < run.last; ++e) {
-      const std::size_t q = particles[e];
-      add_writer(own_block(q));
-      for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m)
-        add_writer(slot_block[pairs_.cross_sums[m] - n]);
+  for (std::size_t t = 0; t < threads; ++t) {
+    const Slice& slice = slices_[t];
+    for (std::size_t r = gather.run_begin[t]; r < gather.run_begin[t + 1]; ++r) {
+      detail::LateRun& run = gather.runs[r];
+      const std::vector<std::uint32_t>& particles = run.members ? late_members_ : late_grains_;
+      run.writers_begin = gather.writers.size();
+      const auto add_writer = [&](std::uint32_t writer) {
+        if (writer < blocks_.size() && (writer < slice.block_begin || writer >= slice.block_end) &&
+            std::find(gather.writers.begin() + static_cast<std::ptrdiff_t>(run.writers_begin),
+                      gather.writers.end(), writer) == gather.writers.end())
+          gather.writers.push_back(writer);
+      };
+      for (std::size_t e = run.first; e < run.last; ++e) {
+        const std::size_t q = particles[e];
+        add_writer(own_block(q));
+        for (std::uint32_t m = pairs_.cross_begin[q]; m < pairs_.cross_begin[q + 1]; ++m)
+          add_writer(slot_block[pairs_.cross_sums[m] - n]);
+      }
+      run.writers_end = gather.writers.size();
     }
-    run.writers_end = gather.writers.size();
   }
 }
 

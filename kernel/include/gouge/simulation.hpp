@@ -346,7 +346,6 @@ class Simulation {
   int passes_since_cut_ = 0;
   std::vector<std::uint32_t> cross_slot_block_;  // the block that writes each cross slot
   std::vector<char> late_scratch_;               // cut_slices: which particles are late
-  std::vector<std::size_t> late_run_slice_;      // cut_slices: the slice of each late run
   // The energy budget's running totals (gouge/energy_flow.hpp). Each advancing
   // step adds its flows here block by block (block_energy_); what a pair or
   // particle still holds in its own arrays (files written before the totals,
